@@ -1,4 +1,5 @@
 //! Criterion benches of the linearisation (exact, dual numbers, vs central differences), the
+//! trim of the Prestero REMUS 100 in level flight (exact and central-difference Jacobians), the
 //! Nomoto factorisation, one ballast-loop simulation and one least-squares update.
 #![allow(missing_docs)]
 
@@ -10,7 +11,9 @@ use marine_core::ballast::{BallastController, BallastState, BallastSystem, Balla
 use marine_core::identification::LeastSquares;
 use marine_core::linearization::{Linearize, central_differences_with};
 use marine_core::models::remus100::Remus100;
+use marine_core::models::remus100_prestero::{PRESTERO_THRUST, Remus100Prestero};
 use marine_core::standard_models::SwayYaw;
+use marine_core::trim::{TrimProblem, trim, trim_exact};
 use nalgebra::{Matrix2, Matrix3, SMatrix, SVector, Vector2, Vector3, Vector6};
 
 fn bench_linearize(c: &mut Criterion) {
@@ -35,6 +38,29 @@ fn bench_linearize(c: &mut Criterion) {
     .unwrap();
     c.bench_function("standard_models/nomoto", |b| {
         b.iter(|| black_box(&sy).nomoto().unwrap())
+    });
+}
+
+fn bench_trim(c: &mut Criterion) {
+    // Straight and level flight of the 7 N buoyant Prestero REMUS 100: free φ, θ, u, v, w and
+    // both fins; every rate but x, y constrained (4 iterations from u = 1.5 m/s).
+    let auv = Remus100Prestero::new(Environment::default()).unwrap();
+    let mut free = [false; 12];
+    for i in [3, 4, 6, 7, 8] {
+        free[i] = true;
+    }
+    let mut constrained = [true; 12];
+    constrained[0] = false;
+    constrained[1] = false;
+    let p = TrimProblem::new(free, [true, true, false], constrained).unwrap();
+    let mut x0 = SVector::<f64, 12>::zeros();
+    x0[6] = 1.5;
+    let u0 = Vector3::new(0.0, 0.0, PRESTERO_THRUST);
+    c.bench_function("trim/prestero_level_flight_central_differences", |b| {
+        b.iter(|| trim(&auv, black_box(&x0), black_box(&u0), &p).unwrap())
+    });
+    c.bench_function("trim/prestero_level_flight_exact", |b| {
+        b.iter(|| trim_exact(&auv, black_box(&x0), black_box(&u0), &p).unwrap())
     });
 }
 
@@ -107,5 +133,10 @@ fn bench_ballast_and_identification(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench_linearize, bench_ballast_and_identification);
+criterion_group!(
+    benches,
+    bench_linearize,
+    bench_trim,
+    bench_ballast_and_identification
+);
 criterion_main!(benches);

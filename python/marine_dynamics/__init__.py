@@ -30,6 +30,9 @@ models
 maneuvering
     Turning circle, zig-zag, pull-out, spirals, crash stop on any ship model; the IMO
     MSC.137(76) criteria.
+trim
+    Trim (equilibrium) states of any model: straight and level flight, steady turns, the
+    operating point of a linearisation.
 mss
     The same functions under the names, argument order and outputs of Fossen's MSS toolbox.
 
@@ -62,6 +65,7 @@ from . import (
     rigid_body,
     simulation,
     thrusters,
+    trim,
 )
 from ._math import h_matrix, skew, ssa, vex
 from ._native import Craft, MarineError, __version__
@@ -93,5 +97,6 @@ __all__ = [
     "skew",
     "ssa",
     "thrusters",
+    "trim",
     "vex",
 ]

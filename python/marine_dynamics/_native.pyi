@@ -16,6 +16,20 @@ def skew(a: ArrayLike) -> _F: ...
 def vex(s: ArrayLike) -> _F: ...
 def h_matrix(r: ArrayLike) -> _F: ...
 
+# trim (Rust crates/marine-py/src/trim.rs) and model names (crates/marine-py/src/models/mod.rs)
+def trim(
+    model: object,
+    x0: ArrayLike,
+    u0: ArrayLike,
+    free_states: list[bool],
+    free_inputs: list[bool],
+    constrained: list[bool],
+    target: ArrayLike,
+    tolerance: float,
+    max_iterations: int,
+) -> tuple[_F, _F, _F, float, int, bool]: ...
+def model_names(model: object, n_x: int | None = None) -> tuple[list[str], list[str]]: ...
+
 # linearization and standard_models (Rust crates/marine-py/src/linearization.rs)
 def supports_exact_linearization(model: object) -> bool: ...
 def linearize_exact(model: object, x0: ArrayLike, u0: ArrayLike) -> tuple[_F, _F, _F, _F]: ...
@@ -733,7 +747,7 @@ class Remus100Prestero:
         current_speed: float = 0.0,
         current_direction: float = 0.0,
         current_vertical: float = 0.0,
-        thesis_y_vv: bool = False,
+        coefficients: str = "adjusted",
     ) -> Remus100Prestero: ...
     def derivative(self, x: ArrayLike, u: ArrayLike) -> _F:
         """``x_dot`` for 12 or 13 states, ``u = [delta_r, delta_s, thrust]``."""

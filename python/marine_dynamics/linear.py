@@ -125,9 +125,9 @@ def linearize(model: Any, x0: ArrayLike, u0: ArrayLike) -> LinearModel:
     model
         A :class:`~marine_dynamics.Craft` (``u`` = tau, 12 or 13 states) or a model of
         :mod:`marine_dynamics.models`: exact (dual numbers) for the craft, REMUS 100 (both
-        variants), NPS AUV II, torpedo (default fins), Otter, Mariner, container, tanker,
-        naval vessel and supply vessel, in either attitude form (chosen by the length of
-        ``x0``); any other
+        variants, any table), NPS AUV II, torpedo (any fins and servos), Otter, Mariner,
+        container, tanker, naval vessel and supply vessel, in either attitude form (chosen by
+        the length of ``x0``); any other
         object with ``derivative(x, u)`` by central differences with
         ``h_j = eps**(1/3) max(1, |z_j|)`` (``method = 'central_differences'``, ``E = None``).
     x0, u0 : array_like

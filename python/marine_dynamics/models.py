@@ -664,16 +664,19 @@ def remus100_prestero(
     current_speed: float = 0.0,
     current_direction: float = 0.0,
     current_vertical: float = 0.0,
-    thesis_y_vv: bool = False,
+    coefficients: str = "adjusted",
 ) -> _native.Remus100Prestero:
     """The REMUS 100 AUV with the coefficient tables of Prestero's thesis.
 
     Source: T. Prestero, "Verification of a Six-Degree of Freedom Simulation Model for the
-    REMUS Autonomous Underwater Vehicle", MSc thesis, MIT/WHOI 2001, ch. 3 and Appendix B
-    (Table B.1). Rust: ``marine_core::models::remus100_prestero::Remus100Prestero``. Valid near
-    1.5 m/s; no fin saturation (linear fin lift, below stall only). Not checked against the
-    thesis's reported steady states (not available to us); see the Rust documentation for the
-    checks that were made.
+    REMUS Autonomous Underwater Vehicle", MSc thesis, MIT/WHOI 2001: the equations of ch. 3 and
+    6 (equal to the thesis's ``REMUS.m``, Appendix E, to rounding), the coefficients of
+    Appendix B, the mass properties of Tables 2.3-2.6 (``W = 299 N``, ``B = 306 N``, 7 N
+    buoyant). Rust: ``marine_core::models::remus100_prestero::Remus100Prestero``. Valid near
+    1.5 m/s; fin angles saturate at +-13.6 deg (Table 2.2); linear fin lift. Checked against
+    the steady states the thesis reports (roll offset -5.3 deg in level flight, about 10 deg/s
+    of yaw rate at 4 deg rudder with depth held; see the Rust documentation). The model is
+    open-loop unstable, as the thesis says: fly it with a controller.
 
     Parameters
     ----------
@@ -681,9 +684,11 @@ def remus100_prestero(
         Gravity (m/s^2), > 0; default 9.81 (``W = m g`` with ``m = 30.51 kg``; ``B = 306 N``).
     current_speed, current_direction, current_vertical : float
         Current speed (m/s, >= 0), direction it flows towards (rad), vertical (m/s).
-    thesis_y_vv : bool
-        Use the thesis's printed ``Y_vv = -1310 kg/m`` instead of ``Y_vv = Z_ww = -131 kg/m``
-        (the axisymmetric value; the default).
+    coefficients : {"adjusted", "unadjusted"}
+        ``"adjusted"`` (default): Appendix B, the coefficients the thesis simulated with (the
+        factors of its Table 8.2 applied, e.g. ``Y_vv = -1310 kg/m``). ``"unadjusted"``: Tables
+        4.2 and 4.3, before the adjustment (``Y_vv = -131 kg/m``, ``M_qq = N_rr = -9.40``,
+        ``K_pp = -1.30e-3``, ``K_pdot = -1.41e-2``).
 
     Returns
     -------
@@ -695,10 +700,10 @@ def remus100_prestero(
     Raises
     ------
     MarineError
-        For a non-positive gravity or a negative or non-finite current.
+        For a non-positive gravity, a negative or non-finite current, or an unknown table.
     """
     return _native.Remus100Prestero(
-        gravity, current_speed, current_direction, current_vertical, thesis_y_vv
+        gravity, current_speed, current_direction, current_vertical, coefficients
     )
 
 

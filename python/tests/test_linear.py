@@ -202,3 +202,80 @@ def test_exact_linearisation_of_library_models_matches_central_differences(
     np.testing.assert_allclose(exact.A, fd.A, rtol=1e-5, atol=1e-6 * scale_a)
     np.testing.assert_allclose(exact.B, fd.B, rtol=1e-5, atol=1e-6 * scale_b)
     np.testing.assert_allclose(exact.f0, model.derivative(x0, u0), rtol=1e-12, atol=1e-15)
+
+
+def _custom_fins() -> np.ndarray:
+    """Four fins unlike the defaults: ``[area, cl_delta, drag_factor, x, y, z, roll_angle]``."""
+    rows = []
+    for area, cl, kd, x, c, gamma_deg in [
+        (0.012, 0.6, 0.0, -0.75, 0.12, 260.0),
+        (0.009, 0.5, 0.1, -0.8, 0.1, 95.0),
+        (0.008, 0.8, 0.0, -0.7, 0.1, 175.0),
+        (0.00665, 0.7, 0.0, -0.8, 0.1, 10.0),
+    ]:
+        g = np.radians(gamma_deg)
+        rows.append([area, cl, kd, x, c * np.cos(g), c * np.sin(g), g])
+    return np.array(rows)
+
+
+def _assert_matches_central_differences(model: object, x0: np.ndarray, u0: np.ndarray) -> None:
+    exact = linear.linearize(model, x0, u0)
+    assert exact.method == "exact"
+    fd = linear._central_differences(model, x0, u0)
+    np.testing.assert_allclose(exact.A, fd.A, rtol=0, atol=1e-6 * np.abs(exact.A).max())
+    np.testing.assert_allclose(exact.B, fd.B, rtol=0, atol=1e-6 * np.abs(exact.B).max())
+
+
+def test_a_customised_torpedo_linearises_exactly() -> None:
+    # Other fins, a slower servo (T = 0.5 s, +-0.25 rad) and a slower shaft (T = 0.4 s): the
+    # model is rebuilt on dual numbers with all of them (it used to be refused).
+    current = {"current_speed": 0.3, "current_direction": 0.4}
+    custom = md.models.torpedo(
+        fins=_custom_fins(),
+        fin_time_constant=0.5,
+        fin_limit=0.25,
+        shaft_time_constant=0.4,
+        **current,
+    )
+    default = md.models.torpedo(**current)
+    x0 = np.array(
+        [0, 0, 5, 0.05, 0.1, 0.3, 1.5, 0.05, 0.02, 0.01, -0.02, 0.05, 0.01, -0.005, 0.005, 0, 90.0]
+    )
+    u0 = np.array([0.02, -0.01, 0.01, 0.0, 100.0])
+    _assert_matches_central_differences(custom, x0, u0)
+    lin = linear.linearize(custom, x0, u0)
+    ref = linear.linearize(default, x0, u0)
+    # Each customisation reaches the Jacobian (not a silent fallback to the default vehicle).
+    assert lin.A[12, 12] == pytest.approx(-1 / 0.5, rel=1e-14)
+    assert ref.A[12, 12] == pytest.approx(-1 / 0.1, rel=1e-13)
+    assert lin.A[16, 16] == pytest.approx(-1 / 0.4, rel=1e-14)
+    for j in range(12, 16):
+        d = np.abs(lin.A[6:12, j] - ref.A[6:12, j]).max()
+        assert d > 1e-2 * np.abs(ref.A[6:12, j]).max(), f"fin {j - 12}"
+
+
+def test_prestero_with_the_unadjusted_table_linearises_exactly() -> None:
+    current = {"current_speed": 0.3, "current_direction": 0.4}
+    thesis = md.models.remus100_prestero(coefficients="unadjusted", **current)
+    default = md.models.remus100_prestero(**current)
+    x0 = np.array([0, 0, 5, 0.05, 0.1, 0.3, 1.5, 0.05, 0.02, 0.01, -0.02, 0.05])
+    u0 = np.array([0.05, -0.03, 3.86])
+    _assert_matches_central_differences(thesis, x0, u0)
+    lin = linear.linearize(thesis, x0, u0)
+    ref = linear.linearize(default, x0, u0)
+    # dv_dot/dv carries 2 Y_vv |v_r|: a tenth as large with the unadjusted Y_vv = -131 kg/m.
+    assert np.abs(lin.A[6:12, 7] - ref.A[6:12, 7]).max() > 0.1 * np.abs(ref.A[6:12, 7]).max()
+    # The position columns do not depend on the table.
+    np.testing.assert_allclose(lin.A[:, :3], ref.A[:, :3], rtol=0, atol=1e-12)
+    # The quaternion form is rebuilt with the same table (ZYX Euler angles to a scalar-first
+    # unit quaternion).
+    c, s = np.cos(x0[3:6] / 2), np.sin(x0[3:6] / 2)
+    q = [
+        c[0] * c[1] * c[2] + s[0] * s[1] * s[2],
+        s[0] * c[1] * c[2] - c[0] * s[1] * s[2],
+        c[0] * s[1] * c[2] + s[0] * c[1] * s[2],
+        c[0] * c[1] * s[2] - s[0] * s[1] * c[2],
+    ]
+    lq = linear.linearize(thesis, np.concatenate([x0[:3], q, x0[6:]]), u0)
+    assert lq.method == "exact" and lq.A.shape == (13, 13)
+    np.testing.assert_allclose(lq.A[7:, 7:], lin.A[6:, 6:], rtol=0, atol=1e-12)

@@ -149,6 +149,17 @@ pub enum Error {
         /// Why, in words.
         reason: &'static str,
     },
+    /// An iterative solver (a trim search) stopped before its residual met the tolerance.
+    NotConverged {
+        /// Name of the solver or argument (`"trim"`).
+        name: &'static str,
+        /// The iterations it made.
+        iterations: usize,
+        /// The largest remaining residual component, in the units of the residual.
+        residual: f64,
+        /// Why it stopped, in words.
+        reason: &'static str,
+    },
     /// A requested generalised force `τ` is outside the range of the thruster configuration
     /// matrix: no thruster command produces it, because the craft cannot actuate that direction.
     NotActuated {
@@ -257,6 +268,16 @@ impl fmt::Display for Error {
                  [{i1}, {i2}, {i3}] kg m^2 violate the triangle inequality I1 + I2 >= I3"
             ),
             Error::Infeasible { name, reason } => write!(f, "{name}: {reason}"),
+            Error::NotConverged {
+                name,
+                iterations,
+                residual,
+                reason,
+            } => write!(
+                f,
+                "{name} did not converge after {iterations} iterations (largest residual \
+                 {residual}): {reason}"
+            ),
             Error::NotActuated {
                 name,
                 dof,

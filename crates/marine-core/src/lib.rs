@@ -59,6 +59,7 @@ pub mod rigid_body;
 pub mod simulation;
 pub mod standard_models;
 pub mod thrusters;
+pub mod trim;
 
 pub use environment::{Current, Environment};
 pub use error::{Error, Result};

@@ -23,6 +23,7 @@ mod models;
 mod rigid_body;
 mod simulation;
 mod thrusters;
+mod trim;
 
 /// The native module.
 #[pymodule]
@@ -44,5 +45,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     linearization::register(m)?;
     ballast::register(m)?;
     identification::register(m)?;
+    trim::register(m)?;
     Ok(())
 }

@@ -24,7 +24,7 @@ type A1<'py> = Bound<'py, PyArray1<f64>>;
 type Lin<'py> = (A2<'py>, A2<'py>, A2<'py>, A1<'py>);
 
 /// The erased form of `model` whose state length is `n_x` (Euler form first, then quaternion).
-fn form_of(
+pub(crate) fn form_of(
     model: &Bound<'_, PyAny>,
     n_x: Option<usize>,
 ) -> PyResult<std::sync::Arc<dyn crate::models::DynModel>> {

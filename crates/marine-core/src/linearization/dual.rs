@@ -5,11 +5,14 @@ use nalgebra::{SMatrix, SVector};
 pub use num_dual::Dual64;
 
 use super::{LinearModel, current_columns_fd, current_velocity};
+use crate::actuators::{Fin, FirstOrderLag};
 use crate::craft::{Craft, NonlinearDamping, Restoring, Vessel};
 use crate::damping::{LinearDamping, MimoQuadraticDamping, QuadraticDamping};
 use crate::environment::{Current, Environment};
 use crate::error::{Result, check_finite};
 use crate::models::remus100::Remus100;
+use crate::models::remus100_prestero::Remus100Prestero;
+use crate::models::torpedo::Torpedo;
 use crate::real::{Real, cst};
 use crate::restoring::{FloatingHydrostatics, SubmergedBody};
 use crate::rigid_body::RigidBody;
@@ -304,32 +307,6 @@ macro_rules! env_model_linearize {
     };
 }
 
-/// `Linearize` for a model that `Model::new(env)` rebuilds only in its default configuration
-/// (the torpedo's fins and servos, Prestero's coefficient table are set after `new` and are
-/// not rebuilt on dual numbers): a customised model is refused with [`Error::Infeasible`]
-/// rather than linearised as the default one; use [`central_differences_with`](super::central_differences_with) for it.
-macro_rules! env_model_linearize_default_only {
-    ($nx:literal, $nu:literal, $($m:ident)::+) => {
-        impl Linearize<$nx, $nu> for $($m)::+<f64> {
-            type Dual = $($m)::+<Dual64>;
-            fn linearization_environment(&self) -> Environment<f64> {
-                *self.environment()
-            }
-            fn on_dual(&self, env: Environment<Dual64>) -> Result<Self::Dual> {
-                if *self != $($m)::+::<f64>::new(*self.environment())? {
-                    return Err(crate::Error::Infeasible {
-                        name: "model",
-                        reason: "a customised model (fins, servos or coefficients other than \
-                                 the defaults) is not rebuilt on dual numbers; linearise it \
-                                 with central_differences_with",
-                    });
-                }
-                $($m)::+::<Dual64>::new(env)
-            }
-        }
-    };
-}
-
 /// The Otter on dual numbers: the payload and the propeller time constant are carried over.
 macro_rules! otter_linearize {
     ($nx:literal) => {
@@ -357,8 +334,92 @@ env_model_linearize!(10, 2, crate::models::container::Container);
 env_model_linearize!(8, 4, crate::models::navalvessel::NavalVessel);
 env_model_linearize!(17, 5, crate::models::npsauv::NpsAuv);
 env_model_linearize!(18, 5, crate::models::npsauv::NpsAuv);
-env_model_linearize_default_only!(12, 3, crate::models::remus100_prestero::Remus100Prestero);
-env_model_linearize_default_only!(13, 3, crate::models::remus100_prestero::Remus100Prestero);
 env_model_linearize!(8, 2, crate::models::tanker::Tanker);
-env_model_linearize_default_only!(17, 5, crate::models::torpedo::Torpedo);
-env_model_linearize_default_only!(18, 5, crate::models::torpedo::Torpedo);
+
+/// The fin `f` rebuilt on the scalar type `S` through [`Fin::new`] (area `A` in m², lift slope
+/// `C_Lδ` in 1/rad, drag factor `k_D`, centre of pressure `r` in m, roll angle `γ` in rad, each
+/// rounded to `S`; the lift direction `n(γ)` is recomputed from `γ`).
+///
+/// # Errors
+/// As [`Fin::new`] (not for a fin that was valid in `f64`).
+pub(super) fn fin_on<S: Real>(f: &Fin<f64>) -> Result<Fin<S>> {
+    let m = |x: f64| cst::<S>(x);
+    Fin::new(
+        m(f.area()),
+        m(f.lift_slope()),
+        m(f.drag_factor()),
+        f.position().map(m),
+        m(f.roll_angle()),
+    )
+}
+
+/// The lag `l` rebuilt on the scalar type `S` through [`FirstOrderLag::new`] (time constant `T`
+/// in s, limits and rate limit in the actuator's unit, each rounded to `S`).
+///
+/// # Errors
+/// As [`FirstOrderLag::new`] (not for a lag that was valid in `f64`).
+pub(super) fn lag_on<S: Real>(l: &FirstOrderLag<f64>) -> Result<FirstOrderLag<S>> {
+    let m = |x: f64| cst::<S>(x);
+    let (min, max) = l.limits();
+    FirstOrderLag::new(m(l.time_constant()), m(min), m(max), l.rate_limit().map(m))
+}
+
+/// The torpedo `t` rebuilt on the scalar type `S` in the environment `env`:
+/// `Torpedo::with_fins(fins, env)?.with_fin_servo(servo).with_shaft_dynamics(shaft)` with its
+/// four fins, fin servo and shaft lag carried over ([`fin_on`], [`lag_on`]). Everything else in
+/// a torpedo (hull, mass matrices, damping, propeller) is fixed by `with_fins` from the
+/// environment, so on `S = f64` with `t`'s own environment the result is `== t` (tested).
+///
+/// # Errors
+/// As [`Torpedo::with_fins`] (not for a torpedo that was valid in `f64` and an `env` that
+/// validates).
+pub(super) fn torpedo_on<S: Real>(t: &Torpedo<f64>, env: Environment<S>) -> Result<Torpedo<S>> {
+    let f = t.fins();
+    let fins = [
+        fin_on(&f[0])?,
+        fin_on(&f[1])?,
+        fin_on(&f[2])?,
+        fin_on(&f[3])?,
+    ];
+    Ok(Torpedo::with_fins(fins, env)?
+        .with_fin_servo(lag_on(t.fin_servo())?)
+        .with_shaft_dynamics(lag_on(t.shaft_dynamics())?))
+}
+
+/// The torpedo on dual numbers with its own fins, fin servo and shaft lag ([`torpedo_on`]).
+macro_rules! torpedo_linearize {
+    ($nx:literal) => {
+        impl Linearize<$nx, 5> for Torpedo<f64> {
+            type Dual = Torpedo<Dual64>;
+            fn linearization_environment(&self) -> Environment<f64> {
+                *self.environment()
+            }
+            fn on_dual(&self, env: Environment<Dual64>) -> Result<Self::Dual> {
+                torpedo_on(self, env)
+            }
+        }
+    };
+}
+torpedo_linearize!(17);
+torpedo_linearize!(18);
+
+/// The Prestero REMUS 100 on dual numbers with its own coefficient table
+/// ([`Coefficients::map`](crate::models::remus100_prestero::Coefficients::map), e.g. the unadjusted table of the thesis).
+macro_rules! prestero_linearize {
+    ($nx:literal) => {
+        impl Linearize<$nx, 3> for Remus100Prestero<f64> {
+            type Dual = Remus100Prestero<Dual64>;
+            fn linearization_environment(&self) -> Environment<f64> {
+                *self.environment()
+            }
+            fn on_dual(&self, env: Environment<Dual64>) -> Result<Self::Dual> {
+                Remus100Prestero::with_coefficients(
+                    self.coefficients().map(|c| cst::<Dual64>(c)),
+                    env,
+                )
+            }
+        }
+    };
+}
+prestero_linearize!(12);
+prestero_linearize!(13);

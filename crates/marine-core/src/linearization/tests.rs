@@ -384,24 +384,169 @@ mod ad {
         let m = torpedo::Torpedo::new(env).unwrap();
         agree(&m, torpedo::Torpedo::new, &sv::<17>(&xa), &u5);
     }
-}
 
-#[cfg(feature = "linearize")]
-#[test]
-fn a_customised_torpedo_is_refused_not_linearised_as_the_default() {
-    use crate::linearization::Linearize;
-    use crate::models::torpedo::Torpedo;
-    let env = Environment::default();
-    let default = Torpedo::new(env).unwrap();
-    let mut x = SVector::<f64, 17>::zeros();
-    x[6] = 1.5;
-    let u = SVector::<f64, 5>::zeros();
-    assert!(default.linearize(&x, &u).is_ok());
-    let slow = Torpedo::new(env)
-        .unwrap()
-        .with_fin_servo(crate::actuators::FirstOrderLag::new(2.0, -0.3, 0.3, None).unwrap());
-    assert!(matches!(
-        Linearize::<17, 5>::linearize(&slow, &x, &u),
-        Err(crate::Error::Infeasible { name: "model", .. })
-    ));
+    /// A torpedo with every customisation: other fin areas, lift slopes, positions and roll
+    /// angles, a slower and narrower fin servo with a rate limit, a slower and narrower shaft.
+    fn custom_torpedo_parts() -> (
+        [crate::actuators::Fin<f64>; 4],
+        crate::actuators::FirstOrderLag<f64>,
+        crate::actuators::FirstOrderLag<f64>,
+    ) {
+        use crate::actuators::{Fin, FirstOrderLag};
+        let deg = core::f64::consts::PI / 180.0;
+        let fins = [
+            Fin::radial(0.012, 0.6, 0.0, -0.75, 0.12, 260.0 * deg).unwrap(),
+            Fin::radial(0.009, 0.5, 0.1, -0.8, 0.1, 95.0 * deg).unwrap(),
+            Fin::new(0.008, 0.8, 0.0, Vector3::new(-0.7, -0.1, 0.01), 175.0 * deg).unwrap(),
+            Fin::radial(0.00665, 0.7, 0.0, -0.8, 0.1, 10.0 * deg).unwrap(),
+        ];
+        let servo = FirstOrderLag::new(0.5, -0.3, 0.25, Some(2.0)).unwrap();
+        let shaft = FirstOrderLag::new(0.4, -100.0, 140.0, None).unwrap();
+        (fins, servo, shaft)
+    }
+
+    fn build_custom_torpedo(env: Environment<f64>) -> Result<crate::models::torpedo::Torpedo> {
+        let (fins, servo, shaft) = custom_torpedo_parts();
+        Ok(crate::models::torpedo::Torpedo::with_fins(fins, env)?
+            .with_fin_servo(servo)
+            .with_shaft_dynamics(shaft))
+    }
+
+    #[test]
+    fn rebuilding_a_customised_torpedo_loses_nothing() {
+        // The path `Linearize` takes to dual numbers, run on f64, gives the same model back: no
+        // parameter is forgotten (and the customised model is not the default one).
+        use crate::models::torpedo::Torpedo;
+        let env = env_with_current(0.3, 0.4, 0.01);
+        let custom = build_custom_torpedo(env).unwrap();
+        let back = super::super::dual::torpedo_on::<f64>(&custom, env).unwrap();
+        assert_eq!(back, custom);
+        assert_ne!(custom, Torpedo::new(env).unwrap());
+        let default = Torpedo::new(env).unwrap();
+        assert_eq!(
+            super::super::dual::torpedo_on::<f64>(&default, env).unwrap(),
+            default
+        );
+    }
+
+    #[test]
+    fn a_customised_torpedo_linearises_exactly() {
+        use crate::models::torpedo::Torpedo;
+        let rpm = core::f64::consts::PI / 30.0;
+        // Inside every limit (fins ±0.25 rad, shaft 140 rad/s), away from the rate limit
+        // (|δ_cmd − δ|/T = 0.02/0.5 ≤ 2 rad/s).
+        let mut xa = [0.0; 17];
+        xa[..12].copy_from_slice(&[
+            0.0, 0.0, 5.0, 0.05, 0.1, 0.3, 1.5, 0.05, 0.02, 0.01, -0.02, 0.05,
+        ]);
+        xa[12..].copy_from_slice(&[0.01, -0.005, 0.005, 0.0, 900.0 * rpm]);
+        let x = sv::<17>(&xa);
+        let u = sv::<5>(&[0.02, -0.01, 0.01, 0.0, 1000.0 * rpm]);
+        for env in [
+            env_with_current(0.3, 0.4, 0.0),
+            env_with_current(0.0, 0.0, 0.0),
+        ] {
+            let custom = build_custom_torpedo(env).unwrap();
+            agree(&custom, build_custom_torpedo, &x, &u);
+            let ad: LinearModel<17, 5> = custom.linearize(&x, &u).unwrap();
+            let def: LinearModel<17, 5> = Torpedo::new(env).unwrap().linearize(&x, &u).unwrap();
+            // Each customisation shows in the Jacobians (a fallback to the default model would
+            // fail here): the servo time constant T_δ = 0.5 s (default 0.1 s) …
+            assert_relative_eq!(ad.a[(12, 12)], -1.0 / 0.5, epsilon = 1e-14);
+            assert_relative_eq!(ad.b[(12, 0)], 1.0 / 0.5, epsilon = 1e-14);
+            assert_relative_eq!(def.a[(12, 12)], -1.0 / 0.1, epsilon = 1e-13);
+            // … the shaft time constant T_n = 0.4 s (default 0.1 s) …
+            assert_relative_eq!(ad.a[(16, 16)], -1.0 / 0.4, epsilon = 1e-14);
+            assert_relative_eq!(ad.b[(16, 4)], 1.0 / 0.4, epsilon = 1e-14);
+            // … and the fins: ∂ν̇/∂δ differs column by column.
+            for j in 12..16 {
+                let c = ad.a.fixed_view::<6, 1>(6, j).into_owned();
+                let d = def.a.fixed_view::<6, 1>(6, j).into_owned();
+                assert!(
+                    (c - d).amax() > 1e-2 * d.amax(),
+                    "fin {} has the default Jacobian",
+                    j - 12
+                );
+            }
+            // The quaternion form uses the same customised vehicle: its kinetic and actuator
+            // rows of B equal those of the Euler form.
+            let q = crate::kinematics::quaternion::from_euler(&Vector3::new(xa[3], xa[4], xa[5]));
+            let mut xq = [0.0; 18];
+            xq[..3].copy_from_slice(&xa[..3]);
+            xq[3..7].copy_from_slice(&[q.w, q.i, q.j, q.k]);
+            xq[7..].copy_from_slice(&xa[6..]);
+            let lq: LinearModel<18, 5> = custom.linearize(&sv::<18>(&xq), &u).unwrap();
+            assert_relative_eq!(
+                lq.b.fixed_rows::<11>(7).into_owned(),
+                ad.b.fixed_rows::<11>(6).into_owned(),
+                epsilon = 1e-12
+            );
+        }
+    }
+
+    #[test]
+    fn prestero_with_a_custom_y_vv_linearises_exactly() {
+        use crate::models::remus100_prestero::{Coefficients, Remus100Prestero};
+        // The unadjusted Y_vv = −131 kg/m (Table 4.2) in the otherwise default table.
+        let custom = Coefficients {
+            y_vv: -131.0,
+            ..Coefficients::default()
+        };
+        let build = |env| Remus100Prestero::with_coefficients(custom, env);
+        let x = x12(
+            [0.0, 0.0, 5.0, 0.05, 0.1, 0.3],
+            [1.5, 0.05, 0.02, 0.01, -0.02, 0.05],
+        );
+        let u = sv::<3>(&[0.05, -0.03, 3.86]);
+        for env in [
+            env_with_current(0.3, 0.4, 0.0),
+            env_with_current(0.0, 0.0, 0.0),
+        ] {
+            let m = build(env).unwrap();
+            // The table survives the rebuild (on f64, the same path as on dual numbers).
+            let back =
+                Remus100Prestero::with_coefficients(m.coefficients().map(|c| c), env).unwrap();
+            assert_eq!(back, m);
+            agree(&m, build, &x, &u);
+            let ad: LinearModel<12, 3> = m.linearize(&x, &u).unwrap();
+            let def: LinearModel<12, 3> = Remus100Prestero::new(env)
+                .unwrap()
+                .linearize(&x, &u)
+                .unwrap();
+            // ∂v̇/∂v carries 2 Y_vv |v_r|: a tenth of the default's cross-flow term.
+            let dv = ad.a.fixed_view::<6, 1>(6, 7).into_owned();
+            let dv0 = def.a.fixed_view::<6, 1>(6, 7).into_owned();
+            assert!(
+                (dv - dv0).amax() > 0.1 * dv0.amax(),
+                "the custom Y_vv did not reach the Jacobian: {dv} vs {dv0}"
+            );
+            // Y_vv enters no other column (it multiplies v_r|v_r| only; with a current v_r also
+            // depends on the attitude, so the φ, θ, ψ columns change too).
+            let current = env.current.speed > 0.0;
+            for j in (0..12).filter(|&j| j != 7 && !(current && (3..6).contains(&j))) {
+                assert_relative_eq!(
+                    ad.a.column(j).into_owned(),
+                    def.a.column(j).into_owned(),
+                    epsilon = 1e-12
+                );
+            }
+            let xq = {
+                let q = crate::kinematics::quaternion::from_euler(&Vector3::new(0.05, 0.1, 0.3));
+                let mut xq = SVector::<f64, 13>::zeros();
+                xq[2] = 5.0;
+                xq[3] = q.w;
+                xq[4] = q.i;
+                xq[5] = q.j;
+                xq[6] = q.k;
+                xq.fixed_rows_mut::<6>(7).copy_from(&x.fixed_rows::<6>(6));
+                xq
+            };
+            let lq: LinearModel<13, 3> = m.linearize(&xq, &u).unwrap();
+            assert_relative_eq!(
+                lq.a.fixed_view::<6, 6>(7, 7).into_owned(),
+                ad.a.fixed_view::<6, 6>(6, 6).into_owned(),
+                epsilon = 1e-12
+            );
+        }
+    }
 }

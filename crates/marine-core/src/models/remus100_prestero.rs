@@ -22,42 +22,62 @@
 //!   cross terms `X_wq w q`, `Y_ur u r`, `M_rp r p`, … (Table B.1; list in [`Coefficients`]).
 //! * `C_RB(ν) ν` the rigid-body Newton–Euler terms (equal to the rigid-body terms of Prestero's
 //!   equations of motion with `x_g = y_g = 0`).
-//! * `g(η)` the restoring forces of weight `W = m g` and buoyancy `B = 306 N` (CB at the origin).
-//! * `τ_fins = [0, Y_uuδr u² δ_r, Z_uuδs u² δ_s, 0, M_uuδs u² δ_s, N_uuδr u² δ_r]`.
+//! * `g(η)` the restoring forces of weight `W = m g` and buoyancy `B = 306 N` (CB at the origin;
+//!   the vehicle is 7 N, about 1.5 lb, buoyant, as ballasted at sea, §2.4).
+//! * `τ_fins = [0, Y_uuδr u² δ_r, Z_uuδs u² δ_s, 0, M_uuδs u² δ_s, N_uuδr u² δ_r]`, with the
+//!   angles saturated at `±δ_max` ([`MAX_FIN_ANGLE`]).
 //! * `τ_prop = [X_prop, 0, 0, κ X_prop, 0, 0]`: the thrust is the third input; the thesis gives
 //!   one operating point, `X_prop = 3.86 N`, `K_prop = −0.543 N·m` (Table C.9), and we scale the
 //!   torque with the thrust, `κ = K_prop/X_prop = −0.1407 m` (our assumption).
 //!
-//! ## Where the numbers come from, and what was checked
-//! The coefficient values were read from two independent public reimplementations of the thesis
-//! tables and checked against each other, against the component tables (for example
-//! `Y_ur = Y_ur,a + Y_ur,f = −0.93 + 6.15 = 5.22`, `M_uw = M_uw,a + M_uw,b + M_uw,f = 34.6 −
-//! 4.47 − 6.15 = 24.0`) and against the fin geometry (`N_uuδr ≈ x_fin Y_uuδr < 0`). Two entries are
-//! inconsistent in the thesis itself:
-//! * **`Y_vv`.** The thesis table lists `Y_vv = −1.31·10³ kg/m`, ten times `Z_ww = −131 kg/m`,
-//!   although for the axisymmetric hull both are `−½ρ c_dc ∫ 2R(x) dx` (his cross-flow formula),
-//!   which is ≈ −131 kg/m for a 0.19 m × 1.33 m hull. We use `Y_vv = Z_ww = −131 kg/m`.
-//! * **`M_qq = −188` vs `N_rr = −94.0 kg·m²`.** By the same symmetry they should be equal; we
-//!   could not decide which is the misprint and keep the thesis values.
+//! ## Where the numbers come from
+//! Every value is read from the thesis (through a public transcript of the full text): the
+//! coefficients from Appendix B (Tables B.1, B.2), which the thesis says are the coefficients of
+//! its ch. 4 with the adjustment factors of Table 8.2 applied; mass properties from Tables
+//! 2.3–2.6 (`W = 2.99·10² N`, `B = 3.06·10² N`, `z_g = 1.96 cm`, `I_xx = 0.177`, `I_yy = I_zz =
+//! 3.45 kg·m²`); the fin limit `δ_max = 13.6°` from Table 2.2. `m = 30.51 kg` is not printed
+//! (the thesis gives `W`); with `g = 9.81 m/s²` it gives `W = 299.3 N`, Table 2.3's value to its
+//! three digits. Tables B.1 and C.* agree with their sums (for example
+//! `Y_ur = Y_ur,a + Y_ur,f = −0.93 + 6.15 = 5.22`, `M_uw = M_uw,a + M_uw,l + M_uw,f = 34.6 −
+//! 4.47 − 6.15 = 24.0`), and the force equations here equal the thesis's own simulation code
+//! (Appendix E.1.2, `REMUS.m`) to rounding (`tests/reference/prestero_thesis_remus.json`).
 //!
-//! * **Buoyancy.** The reimplementations agree on `m = 30.51 kg` (`W = 299 N`) but quote the
-//!   buoyancy as 306 N and as 308 N; we use `B = 306 N`, not verified against the thesis.
+//! [`Coefficients::unadjusted`] gives the tables before the adjustment (Tables 4.2 and 4.3).
+//! Table 8.2 multiplies `K_pp` by 100, `K_ṗ` by 5, `Y_vv`, `Z_ww` and `N_rr` by 10 and `M_qq` by
+//! 12.5; Appendix B applies these to `K_pp`, `K_ṗ`, `Y_vv` (`−131 → −1310 kg/m`) and `N_rr`, but
+//! prints `Z_ww` unchanged (`−131 kg/m`) and `M_qq = −188 kg·m²` (20 × `−9.40`, not 12.5 ×). We
+//! use Appendix B as printed, the table the thesis simulated with; the inconsistency is the
+//! thesis's. (An earlier version of this model took `Y_vv = −1310` for a misprint and used
+//! `−131`; that was wrong.)
+//! The buoyancy is Table 2.3's `B = 306 N` ("based on experimental measurements"; Table A.1
+//! lists 308 N as the measured buoyancy).
 //!
-//! We could **not** obtain the steady states the thesis reports (its trim and turning results),
-//! so this model is not checked against them. The tests check the steady states that follow
-//! from the tables: the straight-running speed `u = √(X_prop / −X_uu) = 1.544 m/s` at
-//! `X_prop = 3.86 N`, and the steady roll angle `sin φ = K_prop / (z_g W)` from the propeller
-//! torque.
+//! ## Checked against the steady states the thesis reports
+//! With the [`trim`](crate::trim) of this model (tests in this module):
+//! * **Roll offset.** At sea at 1500 rpm and zero pitch the vehicle held `φ = −5.3°` (§4.6.2;
+//!   `−5°` in §7.5); the trim in straight, level flight at `X_prop = 3.86 N` gives `φ = −5.32°`
+//!   (with `θ = −2.56°`, `δ_s = −8.9°`, `δ_r = −0.94°`: the 7 N buoyancy needs a nose-down trim).
+//! * **Speed.** Table 8.1 gives `u = 1.54 m/s` at 1500 rpm; `X_prop = −X_uu u|u|` gives
+//!   `u = 1.544 m/s` (neutral buoyancy); in the level-flight trim `u = 1.483 m/s`, against
+//!   §4.6.1's 1.51 m/s observed at sea (which would need `X_prop = 3.69 N`, not Table C.9's 3.86).
+//! * **Turn.** With the rudder at about 4° and depth held by the stern planes the vehicle turned
+//!   at about 10°/s (§7.5.1 at sea; §8.3 in the thesis's simulation). The depth-keeping steady
+//!   turn of this model at `δ_r = ±4°` has `|ψ̇| = 9.09°/s` (port) and `8.55°/s` (starboard),
+//!   `u = 1.33 m/s`; a closed-loop run with a depth controller reaches the same state. With
+//!   the unadjusted `Y_vv = −131 kg/m` there is no depth-keeping turn at 4° rudder (the stern
+//!   planes saturate), one more sign that the adjusted table is the one the thesis used.
 //!
-//! **Observed:** with these coefficients straight running is an equilibrium but directionally
-//! unstable (the linear sway–yaw index `C = Y_v N_r − N_v (Y_r − m u)` is negative: the Munk
-//! moment `N_uv,a = −34.6 kg` outweighs the fins); with the fins at zero the vehicle settles into
-//! a turn (we measured a yaw rate of −0.174 rad/s after 60 s from a 1 cm/s sway disturbance,
-//! with `W = B`).
+//! The model is open-loop unstable, as the thesis says (§10.2.3, "AUVs like REMUS can be
+//! unstable when operating without control"): straight running is an equilibrium, but the
+//! linear sway–yaw index `C = Y_v N_r − N_v (Y_r − m u)` is negative (the Munk moment
+//! `N_uv,a = −34.6 kg` outweighs the fins) and the heave–pitch pair has an eigenvalue near
+//! `+1 s⁻¹`; with the fins at zero the vehicle pitches down and settles into a descending turn.
+//! Its own linearised depth-plane model (Table D.2) is unstable too.
 //!
-//! **Valid range:** the coefficients are for forward speeds near 1.5 m/s. There is no fin
-//! saturation (the thesis gives none we could verify); the fin lift is linear in the angle and
-//! meaningful only below stall (about 15–20°).
+//! **Valid range:** forward speeds near 1.5 m/s. The fin angles saturate at `±δ_max = ±13.6°`
+//! (Table 2.2; the thesis's `REMUS.m` clips positive angles only, a defect we do not copy); the
+//! fin lift is linear in the angle, as the thesis assumes ("the control fins do not stall",
+//! §1.5.2).
 
 use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 
@@ -78,6 +98,9 @@ pub const INPUT_NAMES: [&str; 3] = ["delta_r", "delta_s", "thrust"];
 pub const PRESTERO_THRUST: f64 = 3.86;
 /// The propeller torque of the thesis's operating point, `K_prop = −0.543 N·m` (Table C.9).
 pub const PRESTERO_TORQUE: f64 = -0.543;
+/// The fin angle limit `δ_max = 13.6°` (Prestero 2001, Table 2.2), in rad: rudder and stern
+/// plane commands saturate at `±δ_max`.
+pub const MAX_FIN_ANGLE: f64 = 13.6 * core::f64::consts::PI / 180.0;
 
 /// The combined hydrodynamic coefficients of Prestero (2001), Table B.1 (SI units: kg, kg/m,
 /// kg·m, kg·m², per rad where angles enter). Names are SNAME's: `x_uu` is `X_u|u|`, `y_uudr` is
@@ -131,8 +154,98 @@ pub struct Coefficients<T: Real = f64> {
     pub n_uudr: T,
 }
 
+impl<T: Real> Coefficients<T> {
+    /// The coefficients before the adjustment of the thesis's Table 8.2: Tables 4.2 and 4.3
+    /// (Prestero 2001), which differ from Appendix B ([`Coefficients::default`]) in
+    /// `Y_vv = −131 kg/m`, `M_qq = N_rr = −9.40 kg·m²`, `K_pp = −1.30·10⁻³ kg·m²` and
+    /// `K_ṗ = −1.41·10⁻² kg·m²` (the semi-empirical values of ch. 4).
+    ///
+    /// # Example
+    /// ```
+    /// use marine_core::models::remus100_prestero::Coefficients;
+    /// let raw = Coefficients::<f64>::unadjusted();
+    /// let adjusted = Coefficients::<f64>::default();
+    /// assert_eq!(adjusted.y_vv, 10.0 * raw.y_vv); // Table 8.2: Y_vv x 10
+    /// assert_eq!(raw.y_vv, raw.z_ww);             // axisymmetric before the adjustment
+    /// ```
+    pub fn unadjusted() -> Self {
+        let c = |x: f64| cst::<T>(x);
+        Self {
+            y_vv: c(-131.0),
+            m_qq: c(-9.40),
+            n_rr: c(-9.40),
+            k_pp: c(-1.30e-3),
+            k_pdot: c(-1.41e-2),
+            ..Self::default()
+        }
+    }
+
+    /// The table with `f` applied to every coefficient, `c ↦ f(c)` (units unchanged: kg, kg/m,
+    /// kg·m, kg·m², per rad), for example to move it to another scalar type:
+    /// `coeff.map(|c| cst::<Dual64>(c))` gives the same table on dual numbers (zero dual parts),
+    /// which is how `Linearize` rebuilds a customised model.
+    ///
+    /// # Example
+    /// ```
+    /// use marine_core::models::remus100_prestero::Coefficients;
+    /// let thesis = Coefficients { y_vv: -1310.0, ..Coefficients::<f64>::default() };
+    /// let single: Coefficients<f32> = thesis.map(|c| c as f32);
+    /// assert_eq!(single.y_vv, -1310.0f32);
+    /// assert_eq!(single.map(f64::from), thesis.map(|c| c as f32 as f64));
+    /// ```
+    pub fn map<S: Real>(&self, f: impl Fn(T) -> S) -> Coefficients<S> {
+        Coefficients {
+            x_uu: f(self.x_uu),
+            x_udot: f(self.x_udot),
+            x_wq: f(self.x_wq),
+            x_qq: f(self.x_qq),
+            x_vr: f(self.x_vr),
+            x_rr: f(self.x_rr),
+            y_vv: f(self.y_vv),
+            y_rr: f(self.y_rr),
+            y_uv: f(self.y_uv),
+            y_vdot: f(self.y_vdot),
+            y_rdot: f(self.y_rdot),
+            y_wp: f(self.y_wp),
+            y_ur: f(self.y_ur),
+            y_pq: f(self.y_pq),
+            y_uudr: f(self.y_uudr),
+            z_ww: f(self.z_ww),
+            z_qq: f(self.z_qq),
+            z_uw: f(self.z_uw),
+            z_wdot: f(self.z_wdot),
+            z_qdot: f(self.z_qdot),
+            z_uq: f(self.z_uq),
+            z_vp: f(self.z_vp),
+            z_rp: f(self.z_rp),
+            z_uuds: f(self.z_uuds),
+            k_pp: f(self.k_pp),
+            k_pdot: f(self.k_pdot),
+            m_ww: f(self.m_ww),
+            m_qq: f(self.m_qq),
+            m_uw: f(self.m_uw),
+            m_wdot: f(self.m_wdot),
+            m_qdot: f(self.m_qdot),
+            m_uq: f(self.m_uq),
+            m_vp: f(self.m_vp),
+            m_rp: f(self.m_rp),
+            m_uuds: f(self.m_uuds),
+            n_vv: f(self.n_vv),
+            n_rr: f(self.n_rr),
+            n_uv: f(self.n_uv),
+            n_vdot: f(self.n_vdot),
+            n_rdot: f(self.n_rdot),
+            n_ur: f(self.n_ur),
+            n_wp: f(self.n_wp),
+            n_pq: f(self.n_pq),
+            n_uudr: f(self.n_uudr),
+        }
+    }
+}
+
 impl<T: Real> Default for Coefficients<T> {
-    /// Prestero (2001), Table B.1, with `Y_vv = Z_ww` (see the module documentation).
+    /// Prestero (2001), Appendix B (Tables B.1 and B.2) as printed: the adjusted coefficients
+    /// the thesis simulated with (see the module documentation).
     fn default() -> Self {
         let c = |x: f64| cst::<T>(x);
         Self {
@@ -142,7 +255,7 @@ impl<T: Real> Default for Coefficients<T> {
             x_qq: c(-1.93),
             x_vr: c(35.5),
             x_rr: c(-1.93),
-            y_vv: c(-131.0),
+            y_vv: c(-1310.0),
             y_rr: c(0.632),
             y_uv: c(-28.6),
             y_vdot: c(-35.5),
@@ -233,8 +346,8 @@ impl<T: Real> Remus100Prestero<T> {
         Self::with_coefficients(Coefficients::default(), env)
     }
 
-    /// The vehicle with the coefficient table `coeff` (for example with the thesis's
-    /// `Y_vv = −1310 kg/m`).
+    /// The vehicle with the coefficient table `coeff` (for example
+    /// [`Coefficients::unadjusted`]).
     ///
     /// # Errors
     /// As [`Environment::validate`]; [`Error::NonFinite`] for a non-finite coefficient;
@@ -330,12 +443,22 @@ impl<T: Real> Remus100Prestero<T> {
 
     /// The total force on the right-hand side, `τ_hydro(ν_r) + τ_fins + τ_prop − C_RB(ν_r)ν_r −
     /// g(R)` (N, N·m), for the relative velocity `ν_r = ν − ν_c`, the rotation `R` from `{b}` to
-    /// `{n}` and `u = [δ_r, δ_s, X_prop]`.
+    /// `{n}` and `u = [δ_r, δ_s, X_prop]` (fin angles saturated at `±δ_max`).
     pub fn forces(&self, nu_r: &Vector6<T>, r: &Matrix3<T>, u: &Vector3<T>) -> Vector6<T> {
         let k = &self.coeff;
         let nu = nu_r;
         let (uu, v, w, p, q, rr) = (nu[0], nu[1], nu[2], nu[3], nu[4], nu[5]);
-        let (dr, ds, thrust) = (u[0], u[1], u[2]);
+        let lim = cst::<T>(MAX_FIN_ANGLE);
+        let sat = |d: T| {
+            if d > lim {
+                lim
+            } else if d < -lim {
+                -lim
+            } else {
+                d
+            }
+        };
+        let (dr, ds, thrust) = (sat(u[0]), sat(u[1]), u[2]);
         let u2 = uu * uu;
         let x = k.x_uu * uu * uu.abs()
             + k.x_wq * w * q
@@ -478,8 +601,10 @@ mod tests {
         assert_relative_eq!(k.n_ur, 1.93 - 3.93, epsilon = 1e-12);
         assert_relative_eq!(k.m_uw, 34.6 - 4.47 - 6.15, epsilon = 0.03);
         assert_relative_eq!(k.n_uv, -34.6 + 4.47 + 6.15, epsilon = 0.03);
-        // Axisymmetry.
-        assert_eq!(k.y_vv, k.z_ww);
+        // Axisymmetry (before the adjustment of Table 8.2 for the cross-flow drag).
+        let raw = Coefficients::<f64>::unadjusted();
+        assert_eq!(raw.y_vv, raw.z_ww);
+        assert_eq!(raw.m_qq, raw.n_rr);
         assert_eq!(k.y_rr, -k.z_qq);
         assert_eq!(k.m_ww, -k.n_vv);
         assert_eq!(k.y_uudr, -k.z_uuds);
@@ -488,6 +613,159 @@ mod tests {
         let mm = m.mass_matrix();
         assert_relative_eq!(*mm, mm.transpose(), epsilon = 1e-12);
         assert_relative_eq!(mm[(0, 0)], 30.51 + 0.93);
+        // The Table 8.2 factors that Appendix B applies (K_pp x 100, K_pdot x 5, Y_vv x 10,
+        // N_rr x 10); M_qq is x 20 there, not the listed 12.5, and Z_ww is left as it was.
+        assert_relative_eq!(k.k_pp, 100.0 * raw.k_pp, max_relative = 1e-12);
+        assert_relative_eq!(k.k_pdot, 5.0 * raw.k_pdot, max_relative = 0.002);
+        assert_relative_eq!(k.y_vv, 10.0 * raw.y_vv, max_relative = 1e-12);
+        assert_relative_eq!(k.n_rr, 10.0 * raw.n_rr, max_relative = 1e-12);
+        assert_relative_eq!(k.m_qq, 20.0 * raw.m_qq, max_relative = 1e-12);
+        assert_eq!(k.z_ww, raw.z_ww);
+        let changed = [
+            (k.y_vv, raw.y_vv),
+            (k.m_qq, raw.m_qq),
+            (k.n_rr, raw.n_rr),
+            (k.k_pp, raw.k_pp),
+            (k.k_pdot, raw.k_pdot),
+        ];
+        assert!(changed.iter().all(|(a, b)| a != b));
+        // Everything else is the same in both tables.
+        let same = Coefficients {
+            y_vv: k.y_vv,
+            m_qq: k.m_qq,
+            n_rr: k.n_rr,
+            k_pp: k.k_pp,
+            k_pdot: k.k_pdot,
+            ..raw
+        };
+        assert_eq!(same, k);
+    }
+
+    #[test]
+    fn fins_saturate_at_the_thesis_limit_both_ways() {
+        // Table 2.2: 13.6 deg. The thesis's REMUS.m clips positive angles only; we clip both.
+        let m = auv();
+        let nu = Vector6::new(1.5, 0.0, 0.0, 0.0, 0.0, 0.0);
+        let r = Matrix3::identity();
+        let at = |dr: f64, ds: f64| m.forces(&nu, &r, &Vector3::new(dr, ds, 3.86));
+        let lim = MAX_FIN_ANGLE;
+        assert_relative_eq!(lim.to_degrees(), 13.6, epsilon = 1e-12);
+        assert_eq!(at(0.5, -0.5), at(lim, -lim));
+        assert_eq!(at(-0.5, 0.5), at(-lim, lim));
+        assert!(at(0.9 * lim, 0.0)[1] < at(lim, 0.0)[1]);
+    }
+
+    /// Straight and level flight (free: φ, θ, u, v, w, δ_r, δ_s) at the thesis thrust.
+    fn level_flight(m: &Remus100Prestero<f64>) -> crate::trim::Trim<12, 3> {
+        use crate::trim::{TrimProblem, trim};
+        let mut free = [false; 12];
+        for i in [3, 4, 6, 7, 8] {
+            free[i] = true;
+        }
+        let mut constrained = [true; 12];
+        constrained[0] = false;
+        constrained[1] = false;
+        let p = TrimProblem::new(free, [true, true, false], constrained).unwrap();
+        let mut x0 = SVector::<f64, 12>::zeros();
+        x0[6] = 1.5;
+        trim(m, &x0, &Vector3::new(0.0, 0.0, PRESTERO_THRUST), &p).unwrap()
+    }
+
+    #[test]
+    fn level_flight_reproduces_the_roll_offset_and_speed_reported_at_sea() {
+        // Prestero 2001, §4.6.2: roll offset −5.3° at 1500 rpm (§7.5: "negative five degrees");
+        // §4.6.1: 1.51 m/s at sea; Table 8.1: 1.54 m/s.
+        let t = level_flight(&auv());
+        let phi = t.x[3].to_degrees();
+        assert!((phi + 5.3).abs() < 0.1, "roll {phi} deg");
+        let speed = t.x.fixed_rows::<3>(6).norm();
+        assert!((speed - 1.51).abs() < 0.03, "speed {speed} m/s");
+        // The 7 N buoyant vehicle trims nose down with its stern planes, and the fins stay
+        // inside their limit.
+        assert!(t.x[4] < 0.0 && t.u[1] < 0.0 && t.u[1] > -MAX_FIN_ANGLE);
+        // u = 1.544 m/s rounds to Table 8.1's 1.54 m/s when nothing else acts (W = B).
+        let neutral = Remus100Prestero::new(Environment {
+            gravity: 306.0 / 30.51,
+            ..Default::default()
+        })
+        .unwrap();
+        let u_ss = neutral.straight_running_speed(PRESTERO_THRUST).unwrap();
+        assert_relative_eq!((u_ss * 100.0).round() / 100.0, 1.54);
+    }
+
+    /// The depth-keeping steady turn at rudder `dr` (free: φ, θ, u, v, w, p, q, r, δ_s;
+    /// constrained: every rate but x, y, ψ) from the guess `x0`.
+    fn depth_keeping_turn(
+        m: &Remus100Prestero<f64>,
+        dr: f64,
+        x0: &SVector<f64, 12>,
+        ds0: f64,
+    ) -> crate::Result<crate::trim::Trim<12, 3>> {
+        use crate::trim::{TrimProblem, trim};
+        let mut free = [false; 12];
+        for i in [3, 4, 6, 7, 8, 9, 10, 11] {
+            free[i] = true;
+        }
+        let mut constrained = [true; 12];
+        constrained[0] = false;
+        constrained[1] = false;
+        constrained[5] = false;
+        let p = TrimProblem::new(free, [false, true, false], constrained)?;
+        trim(m, x0, &Vector3::new(dr, ds0, PRESTERO_THRUST), &p)
+    }
+
+    /// A depth controller on the stern planes, `δ_s = sat(−0.3 (z − z_d) + 1.5 θ + 0.8 q)`
+    /// (positive δ_s pitches the nose down), with the rudder at `dr` after 10 s: 50 s at 0.02 s.
+    fn closed_loop_turn(m: &Remus100Prestero<f64>, dr: f64) -> (SVector<f64, 12>, f64) {
+        let mut x = SVector::<f64, 12>::zeros();
+        x[2] = 5.0;
+        x[3] = (-5f64).to_radians(); // Table 8.1's initial conditions
+        x[6] = 1.54;
+        let mut ds = 0.0;
+        for k in 0..2500 {
+            let t = k as f64 * 0.02;
+            ds = (-0.3 * (x[2] - 5.0) + 1.5 * x[4] + 0.8 * x[10])
+                .clamp(-MAX_FIN_ANGLE, MAX_FIN_ANGLE);
+            let u = Vector3::new(if t > 10.0 { dr } else { 0.0 }, ds, PRESTERO_THRUST);
+            x = crate::simulation::step(m, FixedStep::Rk4, t, 0.02, &x, &u).unwrap();
+        }
+        (x, ds)
+    }
+
+    #[test]
+    fn four_degrees_of_rudder_turn_the_vehicle_at_about_ten_degrees_per_second() {
+        // Prestero 2001, §7.5.1 (at sea, depth held by the autopilot) and §8.3 (his simulation):
+        // "for a rudder angle of roughly four degrees, the vehicle yaw rate was approximately
+        // 10 degrees/second". A closed-loop run with a depth controller settles into a steady
+        // turn; the trim from its end state is the exact steady turn, and both agree.
+        let m = auv();
+        for (dr, expected) in [(4f64, -9.09), (-4.0, 8.55)] {
+            let dr = dr.to_radians();
+            let (x, ds) = closed_loop_turn(&m, dr);
+            let t = depth_keeping_turn(&m, dr, &x, ds).unwrap();
+            let psi_dot = t.x_dot[5].to_degrees();
+            assert!((psi_dot - expected).abs() < 0.01, "{psi_dot} deg/s");
+            assert!(
+                (psi_dot.abs() - 10.0).abs() < 1.6,
+                "{psi_dot} deg/s, not about 10"
+            );
+            assert!(t.x_dot[2].abs() < 1e-9, "depth rate {}", t.x_dot[2]);
+            // The closed loop is at the trim (to the settling left after 40 s).
+            assert!((x[11] - t.x[11]).abs() < 2e-3, "r {} vs {}", x[11], t.x[11]);
+            assert!((t.u[1]).abs() < MAX_FIN_ANGLE);
+        }
+        // With the unadjusted Y_vv = −131 kg/m the stern planes cannot hold the depth in the
+        // 4° turn (they saturate), which the adjusted table fixes.
+        let raw = Remus100Prestero::with_coefficients(
+            Coefficients {
+                y_vv: -131.0,
+                ..Coefficients::default()
+            },
+            Environment::default(),
+        )
+        .unwrap();
+        let (_, ds) = closed_loop_turn(&raw, 4f64.to_radians());
+        assert_eq!(ds, MAX_FIN_ANGLE.copysign(ds));
     }
 
     #[test]

@@ -78,6 +78,10 @@ pub trait DynModel: Send + Sync {
     fn linearize(&self, x0: &[f64], u0: &[f64]) -> Option<marine_core::Result<Linearized>>;
     /// Whether [`DynModel::linearize`] is available.
     fn linearizes_exactly(&self) -> bool;
+    /// The trim nearest to `(x0, u0)` (`marine_core::trim`), with exact Jacobians when the
+    /// model linearises exactly and central differences otherwise; the masks have lengths
+    /// `n_x`, `n_u`, `n_x` and `target` length `n_x` (checked by the caller).
+    fn trim(&self, x0: &[f64], u0: &[f64], spec: &TrimSpec<'_>) -> marine_core::Result<Trimmed>;
     /// Simulates `inputs.len() / n_u` steps into `out` (`(N + 1) n_x` numbers, `out[..n_x] = x0`).
     fn run(
         &self,
@@ -88,6 +92,38 @@ pub trait DynModel: Send + Sync {
         inputs: &[f64],
         out: &mut [f64],
     ) -> marine_core::Result<()>;
+}
+
+/// A trim problem with run-time sizes (see `marine_core::trim::TrimProblem`).
+pub struct TrimSpec<'a> {
+    /// Which states may change (`n_x`).
+    pub free_states: &'a [bool],
+    /// Which inputs may change (`n_u`).
+    pub free_inputs: &'a [bool],
+    /// Which rates must equal `target` (`n_x`).
+    pub constrained: &'a [bool],
+    /// The target rates (`n_x`).
+    pub target: &'a [f64],
+    /// The tolerance on the largest constrained residual.
+    pub tolerance: f64,
+    /// The iteration limit.
+    pub max_iterations: usize,
+}
+
+/// A trim with run-time sizes (see `marine_core::trim::Trim`).
+pub struct Trimmed {
+    /// The trimmed state.
+    pub x: Vec<f64>,
+    /// The trimmed input.
+    pub u: Vec<f64>,
+    /// `f(x, u)`.
+    pub x_dot: Vec<f64>,
+    /// The largest constrained residual.
+    pub residual: f64,
+    /// The iterations used.
+    pub iterations: usize,
+    /// Whether the Jacobians were exact (dual numbers).
+    pub exact: bool,
 }
 
 /// `A`, `B`, `E`, `f₀` of a linearisation, sized at run time.
@@ -211,6 +247,37 @@ where
             e: DMatrix::from_fn(NX, 3, |i, j| l.e[(i, j)]),
             f0: DVector::from_column_slice(l.f0.as_slice()),
         }))
+    }
+
+    fn trim(&self, x0: &[f64], u0: &[f64], spec: &TrimSpec<'_>) -> marine_core::Result<Trimmed> {
+        use marine_core::trim::{TrimProblem, trim, trim_with_jacobian};
+        let mut free_states = [false; NX];
+        free_states.copy_from_slice(spec.free_states);
+        let mut free_inputs = [false; NU];
+        free_inputs.copy_from_slice(spec.free_inputs);
+        let mut constrained = [false; NX];
+        constrained.copy_from_slice(spec.constrained);
+        let problem = TrimProblem::new(free_states, free_inputs, constrained)?
+            .with_target(SVector::<f64, NX>::from_column_slice(spec.target))
+            .with_tolerance(spec.tolerance)
+            .with_max_iterations(spec.max_iterations);
+        let x = SVector::<f64, NX>::from_column_slice(x0);
+        let u = SVector::<f64, NU>::from_column_slice(u0);
+        let t = match self.linearize {
+            Some(f) => trim_with_jacobian(&self.model, &x, &u, &problem, |x, u| {
+                let l = f(&self.model, x, u)?;
+                Ok((l.a, l.b))
+            })?,
+            None => trim(&self.model, &x, &u, &problem)?,
+        };
+        Ok(Trimmed {
+            x: t.x.as_slice().to_vec(),
+            u: t.u.as_slice().to_vec(),
+            x_dot: t.x_dot.as_slice().to_vec(),
+            residual: t.residual,
+            iterations: t.iterations,
+            exact: self.linearize.is_some(),
+        })
     }
 
     fn run(
@@ -369,7 +436,20 @@ pub fn derivative_py<'py>(
 }
 
 /// Registers the classes.
+/// `(state_names, input_names)` of the form of `model` with `n_x` states (the Euler-angle
+/// form when `n_x` is `None` or matches no form).
+#[pyfunction]
+#[pyo3(signature = (model, n_x = None))]
+pub fn model_names(
+    model: &Bound<'_, PyAny>,
+    n_x: Option<usize>,
+) -> PyResult<(Vec<&'static str>, Vec<&'static str>)> {
+    let m = crate::linearization::form_of(model, n_x)?;
+    Ok((m.state_names().to_vec(), m.input_names().to_vec()))
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(model_names, m)?)?;
     m.add_class::<Remus100>()?;
     m.add_class::<Supply>()?;
     m.add_class::<SupplyPropelled>()?;

@@ -19,8 +19,9 @@ use crate::models::{
     DynModel, FormState, Simulable, erase_linearizable, form_state, unsupported_attitude,
 };
 
-/// The thesis's printed `Y_vv` (kg/m), ten times `Z_ww` (see the core documentation).
-const THESIS_Y_VV: f64 = -1310.0;
+/// The names of the two coefficient tables of the thesis: Appendix B (adjusted, the default)
+/// and Tables 4.2/4.3 (unadjusted).
+const TABLES: [&str; 2] = ["adjusted", "unadjusted"];
 
 /// The REMUS 100 with Prestero's (2001) coefficients (see
 /// `marine_dynamics.models.remus100_prestero`).
@@ -34,8 +35,13 @@ impl Remus100Prestero {
         self.model.environment()
     }
 
-    fn thesis_y_vv(&self) -> bool {
-        self.model.coefficients().y_vv == THESIS_Y_VV
+    /// `"adjusted"` or `"unadjusted"` (the only tables the constructor builds).
+    fn table(&self) -> &'static str {
+        if *self.model.coefficients() == Coefficients::unadjusted() {
+            TABLES[1]
+        } else {
+            TABLES[0]
+        }
     }
 }
 
@@ -65,12 +71,12 @@ impl Simulable for Remus100Prestero {
         let e = self.env();
         format!(
             "Remus100Prestero(gravity={}, current_speed={}, current_direction={}, \
-             current_vertical={}, thesis_y_vv={})",
+             current_vertical={}, coefficients='{}')",
             e.gravity,
             e.current.speed,
             e.current.direction,
             e.current.vertical,
-            if self.thesis_y_vv() { "True" } else { "False" }
+            self.table()
         )
     }
 }
@@ -90,14 +96,14 @@ impl Remus100Prestero {
         current_speed = 0.0,
         current_direction = 0.0,
         current_vertical = 0.0,
-        thesis_y_vv = false
+        coefficients = "adjusted"
     ))]
     fn new(
         gravity: Option<f64>,
         current_speed: f64,
         current_direction: f64,
         current_vertical: f64,
-        thesis_y_vv: bool,
+        coefficients: &str,
     ) -> PyResult<Self> {
         let mut env = environment(None, gravity, None)?;
         env.current = Current {
@@ -110,10 +116,15 @@ impl Remus100Prestero {
                 "current_speed must be >= 0, got {current_speed}"
             )));
         }
-        let mut coeff = Coefficients::<f64>::default();
-        if thesis_y_vv {
-            coeff.y_vv = THESIS_Y_VV;
-        }
+        let coeff = match coefficients {
+            "adjusted" => Coefficients::<f64>::default(),
+            "unadjusted" => Coefficients::<f64>::unadjusted(),
+            other => {
+                return Err(marine_err(format!(
+                    "coefficients must be one of {TABLES:?}, got {other:?}"
+                )));
+            }
+        };
         Ok(Self {
             model: CoreRemus100Prestero::with_coefficients(coeff, env).py()?,
         })
@@ -202,7 +213,7 @@ impl Remus100Prestero {
             e.current.speed,
             e.current.direction,
             e.current.vertical,
-            this.thesis_y_vv(),
+            this.table(),
         )
             .into_pyobject(py)?;
         Ok((slf.get_type().into_any(), args))
