@@ -136,3 +136,16 @@ def test_bad_arguments_raise_marine_error_naming_them() -> None:
         )
     with pytest.raises(MarineError, match="craft must be"):
         trim.trim(object(), x0, u0, free_states=["u"])
+
+
+def test_the_prestero_example_runs() -> None:
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    script = Path(__file__).resolve().parents[2] / "examples" / "prestero_trim.py"
+    out = subprocess.run(
+        [sys.executable, str(script)], capture_output=True, text=True, check=True, timeout=120
+    ).stdout
+    assert "heading rate -9.09 deg/s" in out
+    assert "phi        -5.316 deg" in out

@@ -441,7 +441,7 @@ where
 /// As [`trim`], with the exact Jacobians of a model that linearises on dual numbers.
 ///
 /// # Errors
-/// As [`trim`], and what [`Linearize::linearize`](crate::linearization::Linearize::linearize)
+/// As [`trim`], and what [`Linearize::jacobians`](crate::linearization::Linearize::jacobians)
 /// reports.
 #[cfg(feature = "linearize")]
 pub fn trim_exact<M, const NX: usize, const NU: usize>(
@@ -454,8 +454,7 @@ where
     M: crate::linearization::Linearize<NX, NU>,
 {
     trim_with_jacobian(model, x_guess, u_guess, problem, |x, u| {
-        let lin = model.linearize(x, u)?;
-        Ok((lin.a, lin.b))
+        model.jacobians(x, u)
     })
 }
 

@@ -51,6 +51,22 @@ pub trait Linearize<const NX: usize, const NU: usize>: StateSpace<f64, NX, NU> {
     /// What the model's constructor reports.
     fn on_dual(&self, env: Environment<Dual64>) -> Result<Self::Dual>;
 
+    /// `(A, B) = (∂f/∂x, ∂f/∂u)` at `(x0, u0)` and the model's own current, exact to rounding:
+    /// [`Linearize::linearize`] without `E` (one dual model, `NX + NU` evaluations, no rebuild
+    /// per current component), for the Jacobians of a Newton search such as
+    /// [`trim_exact`](crate::trim::trim_exact).
+    ///
+    /// # Errors
+    /// As [`jacobians_of`].
+    fn jacobians(
+        &self,
+        x0: &SVector<f64, NX>,
+        u0: &SVector<f64, NU>,
+    ) -> Result<(SMatrix<f64, NX, NX>, SMatrix<f64, NX, NU>)> {
+        let model = self.on_dual(environment_on::<Dual64>(&self.linearization_environment()))?;
+        jacobians_of(&model, x0, u0).map(|(a, b, _)| (a, b))
+    }
+
     /// `A`, `B`, `E` at `(x0, u0)` and the model's own current, exact to rounding.
     ///
     /// # Errors
@@ -133,6 +149,45 @@ pub fn craft_on<S: Real>(c: &Craft<f64>, env: Environment<S>) -> Result<Craft<S>
         .with_environment(env)
 }
 
+/// `(A, B, f₀)` of a model already on dual numbers at `(x0, u0)`: `A = ∂f/∂x`, `B = ∂f/∂u`,
+/// each column one evaluation of `f` with a unit dual part on one variable, and
+/// `f₀ = f(x0, u0)`.
+///
+/// # Errors
+/// [`crate::Error::NonFinite`] for a non-finite `x0` or `u0`; what the model reports.
+#[allow(clippy::type_complexity)]
+pub fn jacobians_of<M, const NX: usize, const NU: usize>(
+    model: &M,
+    x0: &SVector<f64, NX>,
+    u0: &SVector<f64, NU>,
+) -> Result<(SMatrix<f64, NX, NX>, SMatrix<f64, NX, NU>, SVector<f64, NX>)>
+where
+    M: StateSpace<Dual64, NX, NU>,
+{
+    check_finite("x0", x0.iter())?;
+    check_finite("u0", u0.iter())?;
+    let xd: SVector<Dual64, NX> = x0.map(Dual64::from_re);
+    let ud: SVector<Dual64, NU> = u0.map(Dual64::from_re);
+    let f0 = model
+        .derivative(Dual64::from_re(0.0), &xd, &ud)?
+        .map(|v| v.re);
+    let mut a = SMatrix::<f64, NX, NX>::zeros();
+    for j in 0..NX {
+        let mut x = xd;
+        x[j] = Dual64::new(x0[j], 1.0);
+        let f = model.derivative(Dual64::from_re(0.0), &x, &ud)?;
+        a.set_column(j, &f.map(|v| v.eps));
+    }
+    let mut b = SMatrix::<f64, NX, NU>::zeros();
+    for j in 0..NU {
+        let mut u = ud;
+        u[j] = Dual64::new(u0[j], 1.0);
+        let f = model.derivative(Dual64::from_re(0.0), &xd, &u)?;
+        b.set_column(j, &f.map(|v| v.eps));
+    }
+    Ok((a, b, f0))
+}
+
 /// Linearises the model built by `build` at `(x0, u0)` and the current of `env`, exactly, by
 /// forward-mode automatic differentiation.
 ///
@@ -171,28 +226,11 @@ where
     M: StateSpace<Dual64, NX, NU>,
     F: FnMut(Environment<Dual64>) -> Result<M>,
 {
-    check_finite("x0", x0.iter())?;
-    check_finite("u0", u0.iter())?;
     let env_d = environment_on::<Dual64>(env);
     let model = build(env_d)?;
+    let (a, b, f0) = jacobians_of(&model, x0, u0)?;
     let xd: SVector<Dual64, NX> = x0.map(Dual64::from_re);
     let ud: SVector<Dual64, NU> = u0.map(Dual64::from_re);
-    let f0d = model.derivative(Dual64::from_re(0.0), &xd, &ud)?;
-    let f0 = f0d.map(|v| v.re);
-    let mut a = SMatrix::<f64, NX, NX>::zeros();
-    for j in 0..NX {
-        let mut x = xd;
-        x[j] = Dual64::new(x0[j], 1.0);
-        let f = model.derivative(Dual64::from_re(0.0), &x, &ud)?;
-        a.set_column(j, &f.map(|v| v.eps));
-    }
-    let mut b = SMatrix::<f64, NX, NU>::zeros();
-    for j in 0..NU {
-        let mut u = ud;
-        u[j] = Dual64::new(u0[j], 1.0);
-        let f = model.derivative(Dual64::from_re(0.0), &xd, &u)?;
-        b.set_column(j, &f.map(|v| v.eps));
-    }
     let current0 = current_velocity(&env.current);
     let c = env.current;
     let e = if c.speed > 0.0 {

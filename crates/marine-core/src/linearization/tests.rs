@@ -227,7 +227,18 @@ mod ad {
             compare(&ad, &fd, 1e-7);
             // Rudder: ∂ṙ/∂δ_r ≠ 0; stern planes: ∂q̇/∂δ_s ≠ 0.
             assert!(ad.b[(11, 0)].abs() > 1e-3 && ad.b[(10, 1)].abs() > 1e-3);
+            // `jacobians` is `linearize` without `E`, to the bit.
+            let (a, b) = Linearize::<12, 3>::jacobians(&m, &x0, &u0).unwrap();
+            assert_eq!(a, ad.a);
+            assert_eq!(b, ad.b);
         }
+        let m = Remus100::new(Environment::default()).unwrap();
+        let mut bad = x0;
+        bad[7] = f64::NAN;
+        assert!(matches!(
+            Linearize::<12, 3>::jacobians(&m, &bad, &u0),
+            Err(crate::Error::NonFinite { name: "x0" })
+        ));
     }
 
     #[test]

@@ -19,7 +19,7 @@ use std::sync::Arc;
 
 use marine_core::integrators::FixedStep;
 use marine_core::linearization::{LinearModel, Linearize};
-use marine_core::nalgebra::{DMatrix, DVector, SVector};
+use marine_core::nalgebra::{DMatrix, DVector, SMatrix, SVector};
 use marine_core::simulation::{self, StateSpace};
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -141,12 +141,21 @@ pub struct Linearized {
 type LinearizeFn<M, const NX: usize, const NU: usize> =
     fn(&M, &SVector<f64, NX>, &SVector<f64, NU>) -> marine_core::Result<LinearModel<NX, NU>>;
 
+/// `(∂f/∂x, ∂f/∂u)` of a model (exact, dual numbers).
+type JacobiansFn<M, const NX: usize, const NU: usize> =
+    fn(
+        &M,
+        &SVector<f64, NX>,
+        &SVector<f64, NU>,
+    ) -> marine_core::Result<(SMatrix<f64, NX, NX>, SMatrix<f64, NX, NU>)>;
+
 /// A `StateSpace<f64, NX, NU>` model with its state and input names.
 struct Erased<M, const NX: usize, const NU: usize> {
     model: M,
     state_names: &'static [&'static str],
     input_names: &'static [&'static str],
     linearize: Option<LinearizeFn<M, NX, NU>>,
+    jacobians: Option<JacobiansFn<M, NX, NU>>,
 }
 
 /// Erases a model to a [`DynModel`] (the names label trajectory columns).
@@ -165,6 +174,7 @@ where
         state_names,
         input_names,
         linearize: None,
+        jacobians: None,
     })
 }
 
@@ -184,6 +194,7 @@ where
         state_names,
         input_names,
         linearize: Some(|m, x, u| m.linearize(x, u)),
+        jacobians: Some(|m, x, u| m.jacobians(x, u)),
     })
 }
 
@@ -263,11 +274,10 @@ where
             .with_max_iterations(spec.max_iterations);
         let x = SVector::<f64, NX>::from_column_slice(x0);
         let u = SVector::<f64, NU>::from_column_slice(u0);
-        let t = match self.linearize {
-            Some(f) => trim_with_jacobian(&self.model, &x, &u, &problem, |x, u| {
-                let l = f(&self.model, x, u)?;
-                Ok((l.a, l.b))
-            })?,
+        let t = match self.jacobians {
+            Some(f) => {
+                trim_with_jacobian(&self.model, &x, &u, &problem, |x, u| f(&self.model, x, u))?
+            }
             None => trim(&self.model, &x, &u, &problem)?,
         };
         Ok(Trimmed {
@@ -276,7 +286,7 @@ where
             x_dot: t.x_dot.as_slice().to_vec(),
             residual: t.residual,
             iterations: t.iterations,
-            exact: self.linearize.is_some(),
+            exact: self.jacobians.is_some(),
         })
     }
 
