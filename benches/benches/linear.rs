@@ -45,14 +45,8 @@ fn bench_trim(c: &mut Criterion) {
     // Straight and level flight of the 7 N buoyant Prestero REMUS 100: free φ, θ, u, v, w and
     // both fins; every rate but x, y constrained (4 iterations from u = 1.5 m/s).
     let auv = Remus100Prestero::new(Environment::default()).unwrap();
-    let mut free = [false; 12];
-    for i in [3, 4, 6, 7, 8] {
-        free[i] = true;
-    }
-    let mut constrained = [true; 12];
-    constrained[0] = false;
-    constrained[1] = false;
-    let p = TrimProblem::new(free, [true, true, false], constrained).unwrap();
+    let steady = [2, 3, 4, 5, 6, 7, 8, 9, 10, 11];
+    let p = TrimProblem::from_indices(&[3, 4, 6, 7, 8], &[0, 1], &steady).unwrap();
     let mut x0 = SVector::<f64, 12>::zeros();
     x0[6] = 1.5;
     let u0 = Vector3::new(0.0, 0.0, PRESTERO_THRUST);

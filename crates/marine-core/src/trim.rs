@@ -106,6 +106,41 @@ impl<const NX: usize, const NU: usize> TrimProblem<NX, NU> {
         Ok(p)
     }
 
+    /// The problem from index lists: the free states, the free inputs and the constrained
+    /// rates (indices into `x` and `u`; repeats are harmless). For a vessel `[η; ν]`, straight
+    /// and level flight with free roll, pitch, velocities and fins is
+    /// `from_indices(&[3, 4, 6, 7, 8], &[0, 1], &[2, 3, 4, 5, 6, 7, 8, 9, 10, 11])`.
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] for an index outside the state or input; as [`TrimProblem::new`].
+    pub fn from_indices(
+        free_states: &[usize],
+        free_inputs: &[usize],
+        constrained: &[usize],
+    ) -> Result<Self> {
+        fn mask<const N: usize>(
+            indices: &[usize],
+            name: &'static str,
+            expected: &'static str,
+        ) -> Result<[bool; N]> {
+            let mut m = [false; N];
+            for &i in indices {
+                *m.get_mut(i).ok_or(Error::OutOfRange {
+                    name,
+                    value: i as f64,
+                    expected,
+                })? = true;
+            }
+            Ok(m)
+        }
+        let state = "an index of the state (< NX)";
+        Self::new(
+            mask(free_states, "free_states", state)?,
+            mask(free_inputs, "free_inputs", "an index of the input (< NU)")?,
+            mask(constrained, "constrained", state)?,
+        )
+    }
+
     /// The same problem with the target rates `ẋ*`.
     #[must_use]
     pub fn with_target(mut self, target: SVector<f64, NX>) -> Self {

@@ -658,14 +658,8 @@ mod tests {
     /// Straight and level flight (free: φ, θ, u, v, w, δ_r, δ_s) at the thesis thrust.
     fn level_flight(m: &Remus100Prestero<f64>) -> crate::trim::Trim<12, 3> {
         use crate::trim::{TrimProblem, trim};
-        let mut free = [false; 12];
-        for i in [3, 4, 6, 7, 8] {
-            free[i] = true;
-        }
-        let mut constrained = [true; 12];
-        constrained[0] = false;
-        constrained[1] = false;
-        let p = TrimProblem::new(free, [true, true, false], constrained).unwrap();
+        let steady = [2, 3, 4, 5, 6, 7, 8, 9, 10, 11]; // every rate but x, y
+        let p = TrimProblem::from_indices(&[3, 4, 6, 7, 8], &[0, 1], &steady).unwrap();
         let mut x0 = SVector::<f64, 12>::zeros();
         x0[6] = 1.5;
         trim(m, &x0, &Vector3::new(0.0, 0.0, PRESTERO_THRUST), &p).unwrap()
@@ -702,15 +696,8 @@ mod tests {
         ds0: f64,
     ) -> crate::Result<crate::trim::Trim<12, 3>> {
         use crate::trim::{TrimProblem, trim};
-        let mut free = [false; 12];
-        for i in [3, 4, 6, 7, 8, 9, 10, 11] {
-            free[i] = true;
-        }
-        let mut constrained = [true; 12];
-        constrained[0] = false;
-        constrained[1] = false;
-        constrained[5] = false;
-        let p = TrimProblem::new(free, [false, true, false], constrained)?;
+        let free = [3, 4, 6, 7, 8, 9, 10, 11];
+        let p = TrimProblem::from_indices(&free, &[1], &[2, 3, 4, 6, 7, 8, 9, 10, 11])?;
         trim(m, x0, &Vector3::new(dr, ds0, PRESTERO_THRUST), &p)
     }
 

@@ -8,6 +8,9 @@ use crate::models::mariner::Mariner;
 use crate::models::remus100_prestero::{PRESTERO_THRUST, PRESTERO_TORQUE, Remus100Prestero};
 use crate::simulation::simulate;
 
+/// Every rate of a vessel `[η; ν]` but the North and East speeds.
+const STEADY: [usize; 10] = [2, 3, 4, 5, 6, 7, 8, 9, 10, 11];
+
 /// `ẋ = A x + B u`.
 struct Linear {
     a: Matrix3<f64>,
@@ -81,13 +84,7 @@ fn prestero_straight_running_matches_the_closed_form() {
         ..Environment::default()
     })
     .unwrap();
-    let mut free = [false; 12];
-    free[3] = true; // φ
-    free[6] = true; // u
-    let mut constrained = [true; 12];
-    constrained[0] = false;
-    constrained[1] = false;
-    let p = TrimProblem::new(free, [false; 3], constrained).unwrap();
+    let p = TrimProblem::from_indices(&[3, 6], &[], &STEADY).unwrap(); // free: φ, u
     let mut x0 = SVector::<f64, 12>::zeros();
     x0[6] = 1.0;
     let u = Vector3::new(0.0, 0.0, PRESTERO_THRUST);
@@ -106,14 +103,8 @@ fn prestero_level_flight_trim_holds_in_a_simulation() {
     // the trim by integrating it: the state must stay put (up to the model's instability, for
     // a short time).
     let auv = Remus100Prestero::new(Environment::default()).unwrap();
-    let mut free = [false; 12];
-    for i in [3, 4, 6, 7, 8] {
-        free[i] = true; // φ, θ, u, v, w
-    }
-    let mut constrained = [true; 12];
-    constrained[0] = false;
-    constrained[1] = false;
-    let p = TrimProblem::new(free, [true, true, false], constrained).unwrap();
+    // free: φ, θ, u, v, w and both fins; constrained: every rate but x, y
+    let p = TrimProblem::from_indices(&[3, 4, 6, 7, 8], &[0, 1], &STEADY).unwrap();
     let mut x0 = SVector::<f64, 12>::zeros();
     x0[6] = 1.5;
     let t = trim(&auv, &x0, &Vector3::new(0.0, 0.0, PRESTERO_THRUST), &p).unwrap();
@@ -191,6 +182,35 @@ fn a_saturated_input_cannot_reach_the_target() {
 }
 
 #[test]
+fn index_lists_build_the_same_masks() {
+    let a = TrimProblem::<12, 3>::from_indices(&[3, 4, 6, 6], &[1], &STEADY).unwrap();
+    let mut free = [false; 12];
+    free[3] = true;
+    free[4] = true;
+    free[6] = true;
+    let mut constrained = [true; 12];
+    constrained[0] = false;
+    constrained[1] = false;
+    assert_eq!(
+        a,
+        TrimProblem::new(free, [false, true, false], constrained).unwrap()
+    );
+    for (fs, fi, c, name) in [
+        (&[12usize][..], &[][..], &STEADY[..], "free_states"),
+        (&[3][..], &[3][..], &STEADY[..], "free_inputs"),
+        (&[3][..], &[][..], &[12][..], "constrained"),
+    ] {
+        match TrimProblem::<12, 3>::from_indices(fs, fi, c) {
+            Err(Error::OutOfRange { name: n, value, .. }) => {
+                assert_eq!(n, name);
+                assert!(value >= 3.0);
+            }
+            other => panic!("expected OutOfRange for {name}, got {other:?}"),
+        }
+    }
+}
+
+#[test]
 fn bad_problems_and_guesses_are_typed_errors() {
     assert!(matches!(
         TrimProblem::<2, 1>::new([false; 2], [false], [true; 2]),
@@ -259,14 +279,7 @@ fn bad_problems_and_guesses_are_typed_errors() {
 #[test]
 fn exact_and_central_difference_jacobians_reach_the_same_trim() {
     let auv = Remus100Prestero::new(Environment::default()).unwrap();
-    let mut free = [false; 12];
-    for i in [3, 4, 6, 7, 8] {
-        free[i] = true;
-    }
-    let mut constrained = [true; 12];
-    constrained[0] = false;
-    constrained[1] = false;
-    let p = TrimProblem::new(free, [true, true, false], constrained).unwrap();
+    let p = TrimProblem::from_indices(&[3, 4, 6, 7, 8], &[0, 1], &STEADY).unwrap();
     let mut x0 = SVector::<f64, 12>::zeros();
     x0[6] = 1.5;
     let u0 = Vector3::new(0.0, 0.0, PRESTERO_THRUST);
