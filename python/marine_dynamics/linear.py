@@ -114,6 +114,11 @@ def _central_differences(model: Any, x0: FloatArray, u0: FloatArray) -> LinearMo
         up[j] += h
         um[j] -= h
         b[:, j] = (f(x0, up) - f(x0, um)) / (2.0 * h)
+    if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b)) and np.all(np.isfinite(f0))):
+        raise _native.MarineError(
+            "model: the central-difference Jacobian at (x0, u0) is not finite "
+            "(the derivative overflows near the operating point)"
+        )
     return LinearModel(a, b, None, f0, x0, u0, "central_differences")
 
 

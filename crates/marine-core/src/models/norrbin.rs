@@ -238,18 +238,21 @@ impl<T: Real> StateSpace<T, 5, 1> for Norrbin<T> {
     /// `ẋ = [U cos ψ, U sin ψ, r, ṙ, δ̇]` for `x = [x, y, ψ, r, δ]`, `u = [δ_c]`, `d_r = 0`.
     ///
     /// # Errors
-    /// [`Error::NonFinite`] for a non-finite state or input.
+    /// [`Error::NonFinite`] for a non-finite state or input, or a rate that overflows (the
+    /// `n₃ r³` term of a yaw rate near `10¹⁰⁰` rad/s).
     fn derivative(&self, _t: T, x: &SVector<T, 5>, u: &Vector1<T>) -> Result<SVector<T, 5>> {
         check_finite("x", x.iter())?;
         check_finite("u", u.iter())?;
         let (s, c) = x[2].sin_cos();
-        Ok(SVector::<T, 5>::from([
+        let x_dot = SVector::<T, 5>::from([
             self.speed * c,
             self.speed * s,
             x[3],
             self.acceleration(x[3], x[4], T::zero()),
             self.rudder.rate(x[4], u[0]),
-        ]))
+        ]);
+        check_finite("x_dot", x_dot.iter())?;
+        Ok(x_dot)
     }
 
     fn position_rate(&self, _t: T, x: &SVector<T, 5>, _u: &Vector1<T>) -> Result<SVector<T, 5>> {
@@ -340,5 +343,15 @@ mod tests {
             )
             .unwrap();
         assert!(f.iter().all(|v| v.is_finite()));
+    }
+
+    #[test]
+    fn an_overflowing_rate_is_an_error_not_an_infinity() {
+        let ship = Norrbin::<f64>::frigate(8.0).unwrap();
+        let x = SVector::<f64, 5>::from([0.0, 0.0, 0.0, 1e300, 0.0]);
+        assert!(matches!(
+            ship.derivative(0.0, &x, &Vector1::new(0.0)),
+            Err(Error::NonFinite { name: "x_dot" })
+        ));
     }
 }
