@@ -1046,6 +1046,10 @@ class Norrbin:
     def state_names(self) -> list[str]: ...
     @property
     def input_names(self) -> list[str]: ...
+    @property
+    def maneuvering_state_names(self) -> list[str]: ...
+    def maneuvering_state(self, x: ArrayLike) -> _F:
+        """``[x, y, psi, r, delta]`` -> ``[x, y, psi, U, 0, r, delta]`` (7 states unchanged)."""
 
 @final
 class Supply:

@@ -10,7 +10,10 @@ from sample ``k`` on).
 Where the pose, velocities and rudder command are in the state and input is found from the
 model's ``state_names`` (``x``, ``y``, ``psi``, ``u``, ``v``, ``r``) and ``input_names``
 (``delta_c``, ``delta`` or ``delta_r``), or given as ``layout=(x, y, psi, u, v, r, rudder)``.
-``u`` must be the total surge speed. Distances are measured from the position at rudder
+``u`` must be the total surge speed. A Norrbin heading model (``models.frigate``,
+``models.zeefakkel``), which has no ``u``, ``v`` states, runs in its maneuvering form
+``[x, y, psi, u, v, r, delta]`` with ``u = U`` and ``v = 0`` held; its trajectories have those 7
+columns. Distances are measured from the position at rudder
 execute in the frame of the heading at execute; heading changes are accumulated step by step.
 Angles are in rad, times in s, distances in m (Rust: ``marine_core::maneuvering``).
 
@@ -141,7 +144,7 @@ def layout_of(model: Any, layout: ArrayLike | None = None) -> tuple[int, ...]:
                 f"layout must be 7 non-negative indices (x, y, psi, u, v, r, rudder), got {layout}"
             )
         return lay
-    states = list(getattr(model, "state_names", []))
+    states = _state_names(model)
     inputs = list(getattr(model, "input_names", []))
     try:
         idx = [states.index(n) for n in ("x", "y", "psi", "u", "v", "r")]
@@ -157,6 +160,19 @@ def layout_of(model: Any, layout: ArrayLike | None = None) -> tuple[int, ...]:
             f"{inputs}); pass layout=(x, y, psi, u, v, r, rudder)"
         )
     return (*idx, rudder)
+
+
+def _state_names(model: Any) -> list[str]:
+    """The names of the states the trials run on: a heading model's maneuvering form
+    ``[x, y, psi, u, v, r, delta]`` (``maneuvering_state_names``), else ``state_names``."""
+    names = getattr(model, "maneuvering_state_names", None)
+    return list(names if names is not None else getattr(model, "state_names", []))
+
+
+def _trial_state(model: Any, x0: ArrayLike) -> ArrayLike:
+    """``x0`` in the state the trials run on (a heading model gets ``u = U``, ``v = 0``)."""
+    convert = getattr(model, "maneuvering_state", None)
+    return x0 if convert is None else convert(x0)
 
 
 def _common(
@@ -180,7 +196,7 @@ def _result(
         t,
         x,
         u,
-        tuple(getattr(model, "state_names", [f"x{i}" for i in range(x.shape[1])])),
+        tuple(_state_names(model) or [f"x{i}" for i in range(x.shape[1])]),
         tuple(getattr(model, "input_names", [f"u{i}" for i in range(u.shape[1])])),
         tuple(int(i) for i in layout[:7]),
     )
@@ -206,7 +222,10 @@ def turning_circle(
     model : model object
         Any native model (``models.mariner()``, ``models.clarke83(...)``, ...).
     x0 : array_like, shape (n_x,)
-        Initial state in the model's layout (``u`` the total surge speed, m/s).
+        Initial state in the model's layout (``u`` the total surge speed, m/s). A Norrbin
+        heading model (``models.frigate``, ``models.zeefakkel``) takes its 5 states
+        ``[x, y, psi, r, delta]`` (or the 7 of its maneuvering form) and runs with ``u = U``,
+        ``v = 0`` held: no speed loss, no drift.
     rudder : float
         Rudder command (rad); default 35 deg (IMO: maximum rudder).
     t_execute, t_final : float
@@ -240,7 +259,16 @@ def turning_circle(
     """
     lay, length = _common(model, layout, length, True)
     metrics, series = _native.trial_turning_circle(
-        model, x0, lay, length, dt, method, base_input, rudder, t_execute, t_final
+        model,
+        _trial_state(model, x0),
+        lay,
+        length,
+        dt,
+        method,
+        base_input,
+        rudder,
+        t_execute,
+        t_final,
     )
     return _result("turning_circle", model, metrics, series, lay)
 
@@ -279,7 +307,17 @@ def zigzag(
     """
     lay, length = _common(model, layout, length, True)
     metrics, series = _native.trial_zigzag(
-        model, x0, lay, length, dt, method, base_input, rudder, heading, t_execute, t_final
+        model,
+        _trial_state(model, x0),
+        lay,
+        length,
+        dt,
+        method,
+        base_input,
+        rudder,
+        heading,
+        t_execute,
+        t_final,
     )
     return _result("zigzag", model, metrics, series, lay)
 
@@ -315,7 +353,16 @@ def pullout(
     """
     lay, length = _common(model, layout, length, True)
     metrics, series = _native.trial_pullout(
-        model, x0, lay, length, dt, method, base_input, rudder, t_release, t_final
+        model,
+        _trial_state(model, x0),
+        lay,
+        length,
+        dt,
+        method,
+        base_input,
+        rudder,
+        t_release,
+        t_final,
     )
     return _result("pullout", model, metrics, series, lay)
 
@@ -348,7 +395,16 @@ def spiral(
     """
     lay, length = _common(model, layout, length, True)
     r, series = _native.trial_spiral(
-        model, x0, lay, length, dt, method, base_input, rudders, t_hold, t_average
+        model,
+        _trial_state(model, x0),
+        lay,
+        length,
+        dt,
+        method,
+        base_input,
+        rudders,
+        t_hold,
+        t_average,
     )
     d = np.asarray(rudders, dtype=np.float64).ravel()
     return SpiralResult(d, r, _result("spiral", model, {}, series, lay))
@@ -396,7 +452,7 @@ def reverse_spiral(
     lay, length = _common(model, layout, length, positive_rudder_to_starboard)
     d, r, series = _native.trial_reverse_spiral(
         model,
-        x0,
+        _trial_state(model, x0),
         lay,
         length,
         dt,
@@ -442,7 +498,17 @@ def stopping(
     """
     lay, length = _common(model, layout, length, True)
     metrics, series = _native.trial_stopping(
-        model, x0, lay, length, dt, method, base_input, astern, t_execute, t_final, stop_speed
+        model,
+        _trial_state(model, x0),
+        lay,
+        length,
+        dt,
+        method,
+        base_input,
+        astern,
+        t_execute,
+        t_final,
+        stop_speed,
     )
     return _result("stopping", model, metrics, series, lay)
 
@@ -558,7 +624,7 @@ def imo_trials(
         dt=dt, method=method, base_input=base_input, length=length, layout=layout
     )
     lay = layout_of(model, layout)
-    xs = np.asarray(x0, dtype=np.float64)
+    xs = np.asarray(_trial_state(model, x0), dtype=np.float64)
     v = float(np.hypot(xs[lay[3]], xs[lay[4]]))
     if not v > 0.0:
         raise MarineError("x0 must have a forward speed for the IMO trials, got U = 0")

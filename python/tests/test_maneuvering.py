@@ -73,7 +73,7 @@ def test_trial_errors() -> None:
     with pytest.raises(MarineError, match="input_names"):
         maneuvering.layout_of(models.supply())
     with pytest.raises(MarineError, match="state_names"):
-        maneuvering.layout_of(models.frigate(5.0))
+        maneuvering.layout_of(models.dsrv())  # pitch plane: no y, psi, u, v, r
     with pytest.raises(MarineError, match="rudder"):
         maneuvering.zigzag(ship, x0, 0.0, 0.1, base_input=base)
 
@@ -168,3 +168,23 @@ def test_plot_trial() -> None:
     r = maneuvering.turning_circle(ship, x0, base_input=base, t_final=100.0)
     fig = maneuvering.plot_trial(r)
     assert len(fig.axes) == 4
+
+
+def test_norrbin_heading_models_run_the_trials_at_constant_speed() -> None:
+    # The frigate has no u, v states: the trials run its maneuvering form with u = U, v = 0.
+    # Independent route: the steady yaw rate solves n3 r^3 + n1 r = K delta, and the steady
+    # radius is U / r.
+    ship = models.frigate(8.0)
+    delta = np.deg2rad(20.0)
+    n1, n3 = ship.norrbin_coefficients
+    roots = np.roots([n3, 0.0, n1, -ship.gain * delta])
+    r_ss = float(roots[np.abs(roots.imag) < 1e-12].real[0])
+    tc = maneuvering.turning_circle(ship, np.zeros(5), delta, length=100.0, t_final=900.0)
+    assert tc.x.shape[1] == 7 and tc.state_names[3:5] == ("u", "v")
+    assert tc.steady_turning_radius == pytest.approx(ship.speed / r_ss, rel=1e-3)
+    assert tc.speed_loss == 0.0 and tc.final_drift_angle == 0.0
+    np.testing.assert_array_equal(tc.column("u"), 8.0)
+    report, _ = maneuvering.imo_trials(models.zeefakkel(3.0), np.zeros(5), length=45.0)
+    assert report.criteria["tactical_diameter"] is not None
+    with pytest.raises(MarineError, match=r"shape \(5,\)"):
+        maneuvering.turning_circle(ship, np.zeros(6), length=100.0)

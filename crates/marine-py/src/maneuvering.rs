@@ -126,7 +126,8 @@ fn setup(
     method: &str,
     base_input: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Setup> {
-    let (m, _) = extract(model, "euler")?;
+    // A heading model (Norrbin) runs in its maneuvering form [x, y, psi, u, v, r, delta].
+    let (m, _) = extract(model, "maneuvering").or_else(|_| extract(model, "euler"))?;
     let (nx, nu) = (m.n_x(), m.n_u());
     if nx > MAX_NX || nu > MAX_NU {
         return Err(marine_err(format!(

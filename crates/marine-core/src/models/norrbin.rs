@@ -28,6 +28,11 @@
 //! `[psi_dot, r_dot, delta_dot] = frigate(r, U, delta, delta_c, d_r)` returns `ẋ[2..5]`;
 //! `U` is the constructor's speed and `d_r` the argument of [`Norrbin::acceleration`].
 //!
+//! A second form, `x = [x, y, ψ, u, v, r, δ]` (`StateSpace<T, 7, 1>`,
+//! [`MANEUVERING_STATE_NAMES`]), holds `u` and `v` constant so that the trials of
+//! [`crate::maneuvering`] run on the heading model with
+//! [`ShipLayout::SHIP_3DOF`](crate::maneuvering::ShipLayout::SHIP_3DOF).
+//!
 //! ## Differences from MSS (deliberate)
 //! * The track `x, y` is part of the state (the heading model moves at the constant speed `U`
 //!   along `ψ`; MSS returns only the heading, yaw-rate and rudder rates).
@@ -46,6 +51,10 @@ use crate::simulation::StateSpace;
 pub const STATE_NAMES: [&str; 5] = ["x", "y", "psi", "r", "delta"];
 /// Name of the input: the commanded rudder angle `δ_c` (rad).
 pub const INPUT_NAMES: [&str; 1] = ["delta_c"];
+/// Names of the seven states of the maneuvering form `[x, y, ψ, u, v, r, δ]`, in order (the
+/// layout [`ShipLayout::SHIP_3DOF`](crate::maneuvering::ShipLayout::SHIP_3DOF) of the ship
+/// models, so that the trials of [`crate::maneuvering`] run on a heading model).
+pub const MANEUVERING_STATE_NAMES: [&str; 7] = ["x", "y", "psi", "u", "v", "r", "delta"];
 
 /// Frigate table `[U (m/s), K (1/s), T (s), n₃]` (van Amerongen 1982; MSS frigate.m).
 const FRIGATE: [[f64; 4]; 3] = [
@@ -272,6 +281,47 @@ impl<T: Real> StateSpace<T, 5, 1> for Norrbin<T> {
     }
 }
 
+impl<T: Real> StateSpace<T, 7, 1> for Norrbin<T> {
+    /// The maneuvering form, `x = [x, y, ψ, u, v, r, δ]`, `u = [δ_c]`:
+    /// `ẋ = [u cos ψ − v sin ψ, u sin ψ + v cos ψ, r, 0, 0, ṙ, δ̇]` with `ṙ`, `δ̇` as in the
+    /// 5-state form. The heading model has no surge or sway dynamics: `u` and `v` keep their
+    /// initial values (start them at `u = U`, [`Norrbin::speed`], and `v = 0`), so a turn has no
+    /// speed loss and no drift angle.
+    ///
+    /// # Errors
+    /// As the 5-state form.
+    fn derivative(&self, _t: T, x: &SVector<T, 7>, u: &Vector1<T>) -> Result<SVector<T, 7>> {
+        check_finite("x", x.iter())?;
+        check_finite("u", u.iter())?;
+        let (s, c) = x[2].sin_cos();
+        let x_dot = SVector::<T, 7>::from([
+            c * x[3] - s * x[4],
+            s * x[3] + c * x[4],
+            x[5],
+            T::zero(),
+            T::zero(),
+            self.acceleration(x[5], x[6], T::zero()),
+            self.rudder.rate(x[6], u[0]),
+        ]);
+        check_finite("x_dot", x_dot.iter())?;
+        Ok(x_dot)
+    }
+
+    fn position_rate(&self, _t: T, x: &SVector<T, 7>, _u: &Vector1<T>) -> Result<SVector<T, 7>> {
+        check_finite("x", x.iter())?;
+        let (s, c) = x[2].sin_cos();
+        let mut d = SVector::<T, 7>::zeros();
+        d[0] = c * x[3] - s * x[4];
+        d[1] = s * x[3] + c * x[4];
+        d[2] = x[5];
+        Ok(d)
+    }
+
+    fn position_len(&self) -> usize {
+        3
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -353,5 +403,40 @@ mod tests {
             ship.derivative(0.0, &x, &Vector1::new(0.0)),
             Err(Error::NonFinite { name: "x_dot" })
         ));
+    }
+
+    #[test]
+    fn the_maneuvering_form_runs_the_turning_circle_to_the_steady_radius() {
+        // Independent route: the steady yaw rate solves n₃ r³ + n₁ r = K δ (a cubic with one
+        // real root for n₁, n₃ > 0), and the steady radius is U / r.
+        use crate::maneuvering::{ShipLayout, TrialConfig, turning_circle};
+        let ship = Norrbin::<f64>::frigate(8.0).unwrap();
+        let (n1, n3) = ship.norrbin_coefficients();
+        let delta = 20f64.to_radians();
+        let (k, u) = (ship.gain(), ship.speed());
+        let mut r = k * delta / n1;
+        for _ in 0..60 {
+            r -= (n3 * r * r * r + n1 * r - k * delta) / (3.0 * n3 * r * r + n1);
+        }
+        let mut x0 = SVector::<f64, 7>::zeros();
+        x0[3] = u;
+        let cfg = TrialConfig::new(ShipLayout::SHIP_3DOF, 100.0, 0.1);
+        let m = turning_circle(&ship, &cfg, &x0, delta, 10.0, 900.0, |_, _, _| {}).unwrap();
+        let radius = m.steady_turning_radius.unwrap();
+        assert!(
+            (radius - u / r).abs() < 1e-3 * radius,
+            "{radius} vs {}",
+            u / r
+        );
+        assert!(m.speed_loss.abs() < 1e-12 && m.tactical_diameter.unwrap() > 0.0);
+        // The 5- and 7-state forms have the same heading dynamics.
+        let x5 = SVector::<f64, 5>::from([1.0, 2.0, 0.3, 0.05, 0.1]);
+        let x7 = SVector::<f64, 7>::from([1.0, 2.0, 0.3, u, 0.0, 0.05, 0.1]);
+        let u0 = Vector1::new(0.2);
+        let f5 = StateSpace::<f64, 5, 1>::derivative(&ship, 0.0, &x5, &u0).unwrap();
+        let f7 = StateSpace::<f64, 7, 1>::derivative(&ship, 0.0, &x7, &u0).unwrap();
+        for (a, b) in [(0, 0), (1, 1), (2, 2), (3, 5), (4, 6)] {
+            assert!((f5[a] - f7[b]).abs() < 1e-12);
+        }
     }
 }

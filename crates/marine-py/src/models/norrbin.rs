@@ -12,7 +12,7 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::convert::{IntoPy, scalar, to_py1, vector};
+use crate::convert::{IntoPy, array, marine_err, scalar, shape_text, to_py1, vector};
 use crate::models::{DynModel, Simulable, erase, unsupported_attitude};
 
 /// Norrbin's nonlinear heading model (see `marine_dynamics.models.frigate`, `zeefakkel`).
@@ -47,7 +47,16 @@ impl Simulable for Norrbin {
                 &norrbin::STATE_NAMES,
                 &norrbin::INPUT_NAMES,
             )),
-            other => Err(unsupported_attitude("Norrbin", other, &["euler"])),
+            "maneuvering" => Ok(erase::<_, 7, 1>(
+                self.model.clone(),
+                &norrbin::MANEUVERING_STATE_NAMES,
+                &norrbin::INPUT_NAMES,
+            )),
+            other => Err(unsupported_attitude(
+                "Norrbin",
+                other,
+                &["euler", "maneuvering"],
+            )),
         }
     }
 
@@ -175,6 +184,47 @@ impl Norrbin {
     #[getter]
     fn input_names(&self) -> Vec<&'static str> {
         norrbin::INPUT_NAMES.to_vec()
+    }
+
+    /// The state names of the maneuvering form `[x, y, psi, u, v, r, delta]`.
+    #[getter]
+    fn maneuvering_state_names(&self) -> Vec<&'static str> {
+        norrbin::MANEUVERING_STATE_NAMES.to_vec()
+    }
+
+    /// The maneuvering-form state of `x`: `[x, y, psi, r, delta]` becomes
+    /// `[x, y, psi, U, 0, r, delta]`; a 7-state `x` is returned as it is.
+    fn maneuvering_state<'py>(
+        &self,
+        py: Python<'py>,
+        x: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let (shape, data) = array(x, "x0")?;
+        if let Some(i) = data.iter().position(|v| !v.is_finite()) {
+            return Err(marine_err(format!(
+                "x0 must be finite, got a non-finite value at index {i}"
+            )));
+        }
+        match shape.as_slice() {
+            [5] => Ok(PyArray1::from_slice(
+                py,
+                &[
+                    data[0],
+                    data[1],
+                    data[2],
+                    self.model.speed(),
+                    0.0,
+                    data[3],
+                    data[4],
+                ],
+            )),
+            [7] => Ok(PyArray1::from_slice(py, &data)),
+            _ => Err(marine_err(format!(
+                "x0 must have shape (5,) [x, y, psi, r, delta] or (7,) [x, y, psi, u, v, r, \
+                 delta], got {}",
+                shape_text(&shape)
+            ))),
+        }
     }
 
     fn __reduce__<'py>(
