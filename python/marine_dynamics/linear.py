@@ -102,6 +102,20 @@ def _central_differences(model: Any, x0: FloatArray, u0: FloatArray) -> LinearMo
     f0 = f(x0, u0)
     a = np.empty((x0.size, x0.size))
     b = np.empty((x0.size, u0.size))
+    with np.errstate(over="ignore", invalid="ignore"):  # a non-finite result is refused below
+        _fill_central_columns(f, x0, u0, a, b)
+    if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b)) and np.all(np.isfinite(f0))):
+        raise _native.MarineError(
+            "model: the central-difference Jacobian at (x0, u0) is not finite "
+            "(the derivative overflows near the operating point)"
+        )
+    return LinearModel(a, b, None, f0, x0, u0, "central_differences")
+
+
+def _fill_central_columns(
+    f: Any, x0: FloatArray, u0: FloatArray, a: FloatArray, b: FloatArray
+) -> None:
+    """``a[:, j] = (f(x0 + h e_j, u0) - f(x0 - h e_j, u0)) / 2h``, and likewise ``b``."""
     for j in range(x0.size):
         h = CENTRAL_DIFFERENCE_STEP * max(1.0, abs(x0[j]))
         xp, xm = x0.copy(), x0.copy()
@@ -114,12 +128,6 @@ def _central_differences(model: Any, x0: FloatArray, u0: FloatArray) -> LinearMo
         up[j] += h
         um[j] -= h
         b[:, j] = (f(x0, up) - f(x0, um)) / (2.0 * h)
-    if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b)) and np.all(np.isfinite(f0))):
-        raise _native.MarineError(
-            "model: the central-difference Jacobian at (x0, u0) is not finite "
-            "(the derivative overflows near the operating point)"
-        )
-    return LinearModel(a, b, None, f0, x0, u0, "central_differences")
 
 
 def linearize(model: Any, x0: ArrayLike, u0: ArrayLike) -> LinearModel:

@@ -279,3 +279,15 @@ def test_prestero_with_the_unadjusted_table_linearises_exactly() -> None:
     lq = linear.linearize(thesis, np.concatenate([x0[:3], q, x0[6:]]), u0)
     assert lq.method == "exact" and lq.A.shape == (13, 13)
     np.testing.assert_allclose(lq.A[7:, 7:], lin.A[6:, 6:], rtol=0, atol=1e-12)
+
+
+def test_central_differences_refuse_a_non_finite_jacobian() -> None:
+    class Overflowing:
+        def derivative(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+            big = np.inf if x[0] > 0.5 else np.exp(800.0 * x[0])  # overflows past x = 0.89
+            return np.array([big, u[0]])
+
+    with pytest.raises(md.MarineError, match="not finite"):
+        linear.linearize(Overflowing(), np.array([1.0, 0.0]), np.array([0.0]))
+    ok = linear.linearize(Overflowing(), np.array([0.0, 0.0]), np.array([0.0]))
+    assert ok.A[0, 0] == pytest.approx(800.0, rel=1e-5)  # truncation (800 h)^2 / 6

@@ -278,7 +278,8 @@ where
     let (mut r, mut x_dot) = residual(model, &x, &u, problem)?;
     let mut cost = r.norm_squared();
     let mut lambda = 1e-3;
-    for iteration in 0..problem.max_iterations {
+    // One pass more than the limit, so that the last step is checked too.
+    for iteration in 0..=problem.max_iterations {
         let largest = r.amax();
         if largest <= problem.tolerance {
             return Ok(Trim {
@@ -288,6 +289,9 @@ where
                 residual: largest,
                 iterations: iteration,
             });
+        }
+        if iteration == problem.max_iterations {
+            break;
         }
         let (mut jx, mut ju) = jacobians(&x, &u)?;
         mask(&mut jx, &mut ju, problem);
@@ -338,20 +342,10 @@ where
             }
         }
     }
-    let largest = r.amax();
-    if largest <= problem.tolerance {
-        return Ok(Trim {
-            x,
-            u,
-            x_dot,
-            residual: largest,
-            iterations: problem.max_iterations,
-        });
-    }
     Err(Error::NotConverged {
         name: "trim",
         iterations: problem.max_iterations,
-        residual: largest,
+        residual: r.amax(),
         reason: "the iteration limit was reached",
     })
 }

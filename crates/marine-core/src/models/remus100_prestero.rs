@@ -330,6 +330,8 @@ pub struct Remus100Prestero<T: Real = f64> {
     r_b: Vector3<T>,
     /// Torque-to-thrust ratio `κ = K_prop/X_prop` (m).
     kappa: T,
+    /// The fin angle limit `δ_max` (rad), [`MAX_FIN_ANGLE`].
+    fin_limit: T,
     m_rb: Matrix6<T>,
     m: Matrix6<T>,
     m_inv: Matrix6<T>,
@@ -394,6 +396,7 @@ impl<T: Real> Remus100Prestero<T> {
             r_g,
             r_b: Vector3::zeros(),
             kappa: c(PRESTERO_TORQUE / PRESTERO_THRUST),
+            fin_limit: c(MAX_FIN_ANGLE),
             m_rb,
             m,
             m_inv,
@@ -448,7 +451,7 @@ impl<T: Real> Remus100Prestero<T> {
         let k = &self.coeff;
         let nu = nu_r;
         let (uu, v, w, p, q, rr) = (nu[0], nu[1], nu[2], nu[3], nu[4], nu[5]);
-        let lim = cst::<T>(MAX_FIN_ANGLE);
+        let lim = self.fin_limit;
         let sat = |d: T| {
             if d > lim {
                 lim
