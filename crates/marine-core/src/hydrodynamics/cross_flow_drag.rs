@@ -92,7 +92,104 @@ pub fn cross_flow_drag<T: Real>(
         }
         CrossFlowDragModel::Constant(cd) => positive("C_d", cd)?,
     };
-    cross_flow_drag_sections(l, &[t * cd; CROSS_FLOW_STATIONS], nu_r, env)
+    cross_flow_drag_uniform::<T, CROSS_FLOW_STATIONS>(l, t * cd, nu_r, density(env)?)
+}
+
+/// The trapezoidal strip sum of [`cross_flow_drag_sections`] for a constant section
+/// `c = T C_d^2D` (m) over `N` stations, evaluated in closed form (no loop over the stations).
+///
+/// With the stations `x_i = −L/2 + i h`, `h = L/(N − 1)`, the sway velocity at a station is
+/// linear in the index, `f_i = v_r + x_i r = a + b i`; it changes sign at most once, at
+/// `i* = −a/b`. On each side the sums of `f_i²` and `x_i f_i²` over `m` consecutive indices
+/// about their centre `i_c` (`f_c = a + b i_c`, `x_c = −L/2 + h i_c`) are
+///
+/// ```text
+/// Σ f² = m f_c² + b² S₂,     Σ x f² = x_c Σ f² + 2 h b f_c S₂,     S₂ = m (m² − 1)/12,
+/// ```
+///
+/// and the trapezoidal rule halves the two end stations. Heave and pitch use `w_r − x_i q` the
+/// same way. The result equals the station loop to rounding (tested); it costs a fixed ≈ 60
+/// flops instead of ≈ 12 per station, and needs no `f64`.
+#[inline]
+fn cross_flow_drag_uniform<T: Real, const N: usize>(
+    l: T,
+    section: T,
+    nu_r: &Vector6<T>,
+    rho: T,
+) -> Result<Vector6<T>> {
+    let half = cst::<T>(0.5);
+    let h = l / cst::<T>((N - 1) as f64);
+    let x0 = -half * l;
+    let k = -half * rho * h * section;
+    let (v, w, q, r) = (nu_r[1], nu_r[2], nu_r[4], nu_r[5]);
+    let (y, yn) = signed_square_sums::<T, N>(v + x0 * r, r * h, x0, h);
+    let (z, zm) = signed_square_sums::<T, N>(w - x0 * q, -q * h, x0, h);
+    Ok(Vector6::new(
+        T::zero(),
+        k * y,
+        k * z,
+        T::zero(),
+        -k * zm,
+        k * yn,
+    ))
+}
+
+/// `(Σ' |f_i| f_i, Σ' x_i |f_i| f_i)` over the `N` stations `i = 0 … N − 1` for `f_i = a + b i`
+/// and `x_i = x₀ + h i`, with the trapezoidal weights (the two end stations halved).
+#[inline]
+fn signed_square_sums<T: Real, const N: usize>(a: T, b: T, x0: T, h: T) -> (T, T) {
+    let zero = T::zero();
+    let n = cst::<T>(N as f64);
+    // The number of leading stations on the first side of the sign change.
+    let half = cst::<T>(0.5);
+    // `j = ⌈−a/b⌉` clamped to `[0, N]`, the number of indices `i < −a/b`, by a binary search
+    // over the bits of the largest index below `−a/b` (`ceil` is not defined for dual numbers,
+    // and no integer conversion is needed).
+    let mut j = zero;
+    if b != zero {
+        let z = -a / b;
+        if z > zero {
+            let (mut bit, mut bits) = (T::one(), 0);
+            while (2usize << bits) <= N {
+                bit += bit;
+                bits += 1;
+            }
+            let mut k = zero;
+            for _ in 0..=bits {
+                if k + bit < z {
+                    k += bit;
+                }
+                bit *= half;
+            }
+            j = (k + T::one()).min(n);
+        }
+    }
+    let (s1, m1) = run_sums(a, b, zero, j, x0, h);
+    let (s2, m2) = run_sums(a, b, j, n - j, x0, h);
+    let end = a + b * (n - T::one());
+    let (g0, ge) = (a.abs() * a, end.abs() * end);
+    let x_end = x0 + h * (n - T::one());
+    (
+        s1 + s2 - half * (g0 + ge),
+        m1 + m2 - half * (x0 * g0 + x_end * ge),
+    )
+}
+
+/// `(Σ |f| f, Σ x |f| f)` over the `m` indices `p … p + m − 1` on which `f = a + b i` keeps one
+/// sign (zero for `m = 0`).
+#[inline]
+fn run_sums<T: Real>(a: T, b: T, p: T, m: T, x0: T, h: T) -> (T, T) {
+    let half = cst::<T>(0.5);
+    let centre = p + half * (m - T::one());
+    let fc = a + b * centre;
+    let s2 = m * (m * m - T::one()) * cst::<T>(1.0 / 12.0);
+    let sum = m * fc * fc + b * b * s2;
+    let moment = (x0 + h * centre) * sum + cst::<T>(2.0) * h * b * fc * s2;
+    if fc < T::zero() {
+        (-sum, -moment)
+    } else {
+        (sum, moment)
+    }
 }
 
 /// Strip-theory cross-flow drag `τ = [0, Y, Z, 0, M, N]` (N, N·m) with a section
@@ -317,6 +414,87 @@ mod tests {
         assert_relative_eq!(tau[2], tau[1], epsilon = 1e-12);
         assert_relative_eq!(tau[4], -tau[5], epsilon = 1e-12);
         assert!(tau.dot(&nu) < 0.0);
+    }
+
+    #[test]
+    fn closed_form_equals_the_station_loop() {
+        // The closed form of the uniform section against the loop of `cross_flow_drag_sections`,
+        // at random velocities, with the sign change inside, at a station, outside, and without
+        // rotation.
+        let e = env();
+        let (l, c) = (1.6, 0.19 * 1.1);
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let h = l / 20.0;
+        let mut cases = vec![
+            [0.3, -0.2, 0.0, 0.0],
+            [0.0, 0.0, 0.5, 0.5],
+            [0.0, 0.0, 0.0, 0.0],
+            [0.1, 0.0, 0.0, 0.0],
+            // f = 0 exactly at station 4 (sway) and 15 (heave).
+            [-(-0.8 + 4.0 * h) * 0.25, (-0.8 + 15.0 * h) * 0.5, 0.5, 0.25],
+            [1e-300, 0.0, 1e-310, 0.0],
+        ];
+        for _ in 0..500 {
+            cases.push([rnd(), rnd(), rnd() * 2.0, rnd() * 2.0]);
+        }
+        for [v, w, q, r] in cases {
+            let nu = Vector6::new(1.0, v, w, 0.2, q, r);
+            let closed =
+                cross_flow_drag_uniform::<f64, CROSS_FLOW_STATIONS>(l, c, &nu, 1025.0).unwrap();
+            let looped = cross_flow_drag_sections(l, &[c; CROSS_FLOW_STATIONS], &nu, &e).unwrap();
+            let scale =
+                0.5 * 1025.0 * c * l * (v * v + w * w + (q * l) * (q * l) + (r * l) * (r * l));
+            for i in 0..6 {
+                assert!(
+                    (closed[i] - looped[i]).abs() <= 1e-13 * scale * l.max(1.0) + 1e-300,
+                    "{i}: {} vs {} at {v} {w} {q} {r}",
+                    closed[i],
+                    looped[i]
+                );
+            }
+        }
+        // Exact derivatives (dual numbers) agree with those of the loop.
+        use num_dual::Dual64;
+        let nu = Vector6::new(1.0, 0.1, -0.05, 0.0, 0.3, -0.4).map(Dual64::from);
+        for k in [1, 2, 4, 5] {
+            let mut nd = nu;
+            nd[k] = nd[k].derivative();
+            let ed = Environment::<Dual64>::default();
+            let closed = cross_flow_drag_uniform::<Dual64, CROSS_FLOW_STATIONS>(
+                Dual64::from(l),
+                Dual64::from(c),
+                &nd,
+                Dual64::from(1025.0),
+            )
+            .unwrap();
+            let looped = cross_flow_drag_sections(
+                Dual64::from(l),
+                &[Dual64::from(c); CROSS_FLOW_STATIONS],
+                &nd,
+                &ed,
+            )
+            .unwrap();
+            for i in 0..6 {
+                assert_relative_eq!(
+                    closed[i].eps,
+                    looped[i].eps,
+                    epsilon = 1e-9,
+                    max_relative = 1e-12
+                );
+                assert_relative_eq!(
+                    closed[i].re,
+                    looped[i].re,
+                    epsilon = 1e-9,
+                    max_relative = 1e-12
+                );
+            }
+        }
     }
 
     #[test]
