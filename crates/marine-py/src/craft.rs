@@ -29,63 +29,21 @@ fn pose(eta: &Bound<'_, PyAny>) -> PyResult<Pose<f64>> {
 }
 
 /// A marine craft built from its parts (see `marine_dynamics.Craft`).
-#[pyclass(module = "marine_dynamics._native", name = "Craft", frozen)]
+#[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "Craft", frozen)]
 pub struct Craft {
     config: CraftConfig,
-    craft: CoreCraft,
+    pub(crate) model: CoreCraft,
 }
 
 impl Craft {
     /// The core craft.
     pub fn core(&self) -> &CoreCraft {
-        &self.craft
+        &self.model
     }
 
-    /// The `repr` text.
-    pub fn repr_string(&self) -> String {
-        self.__repr__()
-    }
-
-    fn build(config: CraftConfig) -> PyResult<Self> {
-        let craft = config.build().map_err(config_err)?;
-        Ok(Self { config, craft })
-    }
-}
-
-/// State names of a craft: `[η; ν]` with Euler angles or a quaternion.
-const CRAFT_STATES_EULER: [&str; 12] = [
-    "x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r",
-];
-const CRAFT_STATES_QUATERNION: [&str; 13] = [
-    "x", "y", "z", "eta", "eps1", "eps2", "eps3", "u", "v", "w", "p", "q", "r",
-];
-/// Input names of a craft: `τ = [X, Y, Z, K, M, N]`.
-const CRAFT_INPUTS: [&str; 6] = ["X", "Y", "Z", "K", "M", "N"];
-
-impl crate::models::Simulable for Craft {
-    fn sim_model(&self, attitude: &str) -> PyResult<std::sync::Arc<dyn crate::models::DynModel>> {
-        let c = self.craft.clone();
-        match attitude {
-            "euler" => Ok(crate::models::erase_linearizable::<_, 12, 6>(
-                c,
-                &CRAFT_STATES_EULER,
-                &CRAFT_INPUTS,
-            )),
-            "quaternion" => Ok(crate::models::erase_linearizable::<_, 13, 6>(
-                c,
-                &CRAFT_STATES_QUATERNION,
-                &CRAFT_INPUTS,
-            )),
-            other => Err(crate::models::unsupported_attitude(
-                "Craft",
-                other,
-                &["euler", "quaternion"],
-            )),
-        }
-    }
-
-    fn repr_string(&self) -> String {
-        self.__repr__()
+    fn build(py: Python<'_>, config: CraftConfig) -> PyResult<Py<Self>> {
+        let model = config.build().map_err(config_err)?;
+        Py::new(py, Self { config, model }.init(py)?)
     }
 }
 
@@ -93,28 +51,28 @@ impl crate::models::Simulable for Craft {
 impl Craft {
     /// Parses and builds a craft from TOML text.
     #[staticmethod]
-    fn from_toml_str(text: &str) -> PyResult<Self> {
-        Self::build(CraftConfig::from_toml_str(text).map_err(config_err)?)
+    fn from_toml_str(py: Python<'_>, text: &str) -> PyResult<Py<Self>> {
+        Self::build(py, CraftConfig::from_toml_str(text).map_err(config_err)?)
     }
 
     /// Parses and builds a craft from JSON text.
     #[staticmethod]
-    fn from_json(text: &str) -> PyResult<Self> {
-        Self::build(CraftConfig::from_json_str(text).map_err(config_err)?)
+    fn from_json(py: Python<'_>, text: &str) -> PyResult<Py<Self>> {
+        Self::build(py, CraftConfig::from_json_str(text).map_err(config_err)?)
     }
 
     /// Reads and builds a craft from a TOML file.
     #[staticmethod]
-    fn from_toml(path: std::path::PathBuf) -> PyResult<Self> {
+    fn from_toml(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Py<Self>> {
         let text = std::fs::read_to_string(&path).map_err(|e| {
             pyo3::exceptions::PyOSError::new_err(format!("cannot read {}: {e}", path.display()))
         })?;
-        Self::from_toml_str(&text)
+        Self::from_toml_str(py, &text)
     }
 
     /// Builds a craft from a dict with the structure of the TOML file.
     #[staticmethod]
-    fn from_dict(py: Python<'_>, d: &Bound<'_, PyAny>) -> PyResult<Self> {
+    fn from_dict(py: Python<'_>, d: &Bound<'_, PyAny>) -> PyResult<Py<Self>> {
         if !d.is_instance_of::<pyo3::types::PyDict>() {
             return Err(marine_err("d must be a dict"));
         }
@@ -127,7 +85,7 @@ impl Craft {
                 ))
             })?
             .extract()?;
-        Self::from_json(&text)
+        Self::from_json(py, &text)
     }
 
     /// The configuration as a dict (the inverse of `from_dict`).
@@ -152,11 +110,11 @@ impl Craft {
     }
 
     fn mass_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        to_py2(py, &self.craft.mass_matrix())
+        to_py2(py, &self.model.mass_matrix())
     }
 
     fn mass_matrix_inverse<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        to_py2(py, self.craft.mass_matrix_inverse())
+        to_py2(py, self.model.mass_matrix_inverse())
     }
 
     fn coriolis<'py>(
@@ -164,7 +122,7 @@ impl Craft {
         py: Python<'py>,
         nu: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        Ok(to_py2(py, &self.craft.coriolis(&vector::<6>(nu, "nu")?)))
+        Ok(to_py2(py, &self.model.coriolis(&vector::<6>(nu, "nu")?)))
     }
 
     fn damping<'py>(
@@ -172,7 +130,7 @@ impl Craft {
         py: Python<'py>,
         nu_r: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        Ok(to_py2(py, &self.craft.damping(&vector::<6>(nu_r, "nu_r")?)))
+        Ok(to_py2(py, &self.model.damping(&vector::<6>(nu_r, "nu_r")?)))
     }
 
     fn restoring<'py>(
@@ -180,11 +138,11 @@ impl Craft {
         py: Python<'py>,
         eta: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        Ok(to_py1(py, &self.craft.restoring(&pose(eta)?)))
+        Ok(to_py1(py, &self.model.restoring(&pose(eta)?)))
     }
 
     fn kinetic_energy(&self, nu: &Bound<'_, PyAny>) -> PyResult<f64> {
-        Ok(self.craft.kinetic_energy(&vector::<6>(nu, "nu")?))
+        Ok(self.model.kinetic_energy(&vector::<6>(nu, "nu")?))
     }
 
     fn acceleration<'py>(
@@ -197,27 +155,32 @@ impl Craft {
         let p = pose(eta)?;
         let nu = vector::<6>(nu, "nu")?;
         let tau: Vector6<f64> = vector(tau, "tau")?;
-        Ok(to_py1(py, &self.craft.acceleration_at(&p, &nu, &tau).py()?))
+        Ok(to_py1(py, &self.model.acceleration_at(&p, &nu, &tau).py()?))
     }
 
+    /// `x_dot = f(x, tau)` for 12 (Euler) or 13 (quaternion) states: the inputs of a craft
+    /// are the generalised forces `tau` (N, N m); time-invariant, so `t` is not used.
+    #[pyo3(signature = (x, tau, t = 0.0))]
     fn derivative<'py>(
         &self,
         py: Python<'py>,
         x: &Bound<'py, PyAny>,
         tau: &Bound<'py, PyAny>,
+        t: f64,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let _ = t;
         let tau: Vector6<f64> = vector(tau, "tau")?;
         let (shape, _) = array(x, "x")?;
         match shape.as_slice() {
             [12] => {
                 let x: SVector<f64, 12> = vector(x, "x")?;
-                Ok(to_py1(py, &self.craft.derivative_euler(&x, &tau).py()?))
+                Ok(to_py1(py, &self.model.derivative_euler(&x, &tau).py()?))
             }
             [13] => {
                 let x: SVector<f64, 13> = vector(x, "x")?;
                 Ok(to_py1(
                     py,
-                    &self.craft.derivative_quaternion(&x, &tau).py()?,
+                    &self.model.derivative_quaternion(&x, &tau).py()?,
                 ))
             }
             _ => Err(marine_err(format!(
@@ -225,25 +188,73 @@ impl Craft {
             ))),
         }
     }
+}
 
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
-        let py = slf.py();
-        let ctor = slf.get_type().getattr("from_json")?;
-        let args = PyTuple::new(py, [slf.get().to_json()?])?;
-        Ok((ctor, args))
-    }
-
-    fn __repr__(&self) -> String {
+impl crate::models::Row for Craft {
+    fn repr_string(&self) -> String {
         match &self.config.name {
             Some(n) => format!("Craft(name={n:?}, mass={} kg)", self.config.rigid_body.mass),
             None => format!("Craft(mass={} kg)", self.config.rigid_body.mass),
         }
     }
+
+    fn args<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
+        Ok((PyTuple::new(py, [self.to_json()?])?, None))
+    }
+
+    const CTOR: Option<&'static str> = Some("from_json");
 }
 
-/// Registers the class.
-pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_class::<Craft>()
+impl Craft {
+    /// The stub of this class's own members in `_native.pyi` (see `python/tools/gen_stubs.py`).
+    pub const STUB: &str = r#"
+    """A marine craft built from its parts: rigid body, added mass, damping, restoring, environment.
+
+    ``M nu_dot + C(nu) nu + D(nu_r) nu_r + g(eta) = tau`` with ``nu_r = nu - nu_c``; SI units.
+    Build it from TOML (:meth:`from_toml`, :meth:`from_toml_str`), a dict (:meth:`from_dict`) or
+    JSON (:meth:`from_json`); unknown fields and invalid values raise ``MarineError`` naming the
+    section and field. Craft objects are immutable, pickle and copy.
+    """
+
+    @staticmethod
+    def from_toml(path: str | os.PathLike[str]) -> Craft:
+        """Read and build a craft from a TOML file."""
+    @staticmethod
+    def from_toml_str(text: str) -> Craft:
+        """Build a craft from TOML text."""
+    @staticmethod
+    def from_json(text: str) -> Craft:
+        """Build a craft from JSON text."""
+    @staticmethod
+    def from_dict(d: dict[str, Any]) -> Craft:
+        """Build a craft from a dict with the structure of the TOML file."""
+    def to_dict(self) -> dict[str, Any]:
+        """The configuration as a dict (``Craft.from_dict(c.to_dict())`` is the same craft)."""
+    def to_json(self) -> str:
+        """The configuration as JSON text."""
+    def to_toml(self) -> str:
+        """The configuration as TOML text."""
+    @property
+    def name(self) -> str | None:
+        """The ``name`` field of the configuration."""
+    def mass_matrix(self) -> _F:
+        """``M = M_RB + M_A``, shape (6, 6) (kg, kg m, kg m^2)."""
+    def mass_matrix_inverse(self) -> _F:
+        """``M^-1``, shape (6, 6), computed once when the craft was built."""
+    def coriolis(self, nu: ArrayLike) -> _F:
+        """``C(nu) = C_RB(nu) + C_A(nu)``, shape (6, 6); skew-symmetric."""
+    def damping(self, nu_r: ArrayLike) -> _F:
+        """``D(nu_r) = D + D_n(nu_r)``, shape (6, 6)."""
+    def restoring(self, eta: ArrayLike) -> _F:
+        """``g(eta)`` (N, N m), shape (6,); ``eta`` of shape (6,) or (7,) (quaternion)."""
+    def kinetic_energy(self, nu: ArrayLike) -> float:
+        """``1/2 nu^T M nu`` (J)."""
+    def acceleration(self, eta: ArrayLike, nu: ArrayLike, tau: ArrayLike) -> _F:
+        """``nu_dot`` (m/s^2, rad/s^2) under the total generalised force ``tau``, with current."""
+    def derivative(self, x: ArrayLike, tau: ArrayLike, t: float = 0.0) -> _F:
+        """``x_dot`` for ``x = [eta; nu]``, shape (12,) (Euler) or (13,) (quaternion)."""
+"#;
 }

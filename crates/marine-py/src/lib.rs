@@ -20,6 +20,7 @@ mod integrators;
 mod kinematics;
 mod linearization;
 mod maneuvering;
+mod model;
 mod models;
 mod rigid_body;
 mod simulation;
@@ -33,7 +34,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     kinematics::register(m)?;
     integrators::register(m)?;
-    craft::register(m)?;
     simulation::register(m)?;
     rigid_body::register(m)?;
     hydrodynamics::register(m)?;

@@ -23,26 +23,19 @@ type A1<'py> = Bound<'py, PyArray1<f64>>;
 
 type Lin<'py> = (A2<'py>, A2<'py>, A2<'py>, A1<'py>);
 
-/// The erased form of `model` whose state length is `n_x` (Euler form first, then quaternion).
+/// The erased form of `model` whose state length is `n_x` (the default form otherwise).
 pub(crate) fn form_of(
     model: &Bound<'_, PyAny>,
     n_x: Option<usize>,
-) -> PyResult<std::sync::Arc<dyn crate::models::DynModel>> {
-    let (m, _) = crate::models::extract(model, "euler")?;
-    if n_x.is_none_or(|n| n == m.n_x()) {
-        return Ok(m);
-    }
-    match crate::models::extract(model, "quaternion") {
-        Ok((q, _)) if Some(q.n_x()) == n_x => Ok(q),
-        _ => Ok(m),
-    }
+) -> PyResult<crate::model::Core> {
+    Ok(crate::models::base(model)?.get().form_by_len(n_x))
 }
 
 /// Whether `model` can be linearised exactly (dual numbers).
 #[pyfunction]
 pub fn supports_exact_linearization(model: &Bound<'_, PyAny>) -> bool {
     match form_of(model, None) {
-        Ok(m) => m.linearizes_exactly(),
+        Ok(m) => m.exact_jacobians(),
         Err(_) => false,
     }
 }
@@ -77,28 +70,24 @@ pub fn linearize_exact<'py>(
             "x0 and u0 must be finite, got a non-finite value at flat index {i}"
         )));
     }
-    match m.linearize(&xd, &ud) {
-        Some(r) => {
-            let l = r.py()?;
-            let dyn2 = |a: &marine_core::nalgebra::DMatrix<f64>| {
-                PyArray2::from_owned_array(
-                    py,
-                    numpy::ndarray::Array2::from_shape_fn((a.nrows(), a.ncols()), |(i, j)| {
-                        a[(i, j)]
-                    }),
-                )
-            };
-            Ok((
-                dyn2(&l.a),
-                dyn2(&l.b),
-                dyn2(&l.e),
-                PyArray1::from_slice(py, l.f0.as_slice()),
-            ))
-        }
-        None => Err(marine_err(
+    if !m.exact_jacobians() {
+        return Err(marine_err(
             "model cannot be linearised exactly (no dual-number form); use central differences",
-        )),
+        ));
     }
+    let l = m.linearize(&xd, &ud).py()?;
+    let dyn2 = |a: &marine_core::nalgebra::DMatrix<f64>| {
+        PyArray2::from_owned_array(
+            py,
+            numpy::ndarray::Array2::from_shape_fn((a.nrows(), a.ncols()), |(i, j)| a[(i, j)]),
+        )
+    };
+    Ok((
+        dyn2(&l.a),
+        dyn2(&l.b),
+        dyn2(&l.e),
+        PyArray1::from_slice(py, l.f0.as_slice()),
+    ))
 }
 
 /// `(A, B, E)` of the DP model `ẋ = A x + B u + E w`, `x = [η_p; ν]`.

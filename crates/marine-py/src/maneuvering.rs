@@ -5,8 +5,6 @@
 //! zero) so that one monomorphic trial serves every model. The trial runs with the GIL released
 //! and records every sample; the Python layer (`marine_dynamics.maneuvering`) wraps the result.
 
-use std::sync::Arc;
-
 use marine_core::integrators::FixedStep;
 use marine_core::maneuvering::{
     self as man, ImoInput, ReverseSpiralParams, ShipLayout, TrialConfig,
@@ -19,14 +17,15 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::convert::{Count, IntoPy, Real, array, check_size, marine_err, shape_text};
-use crate::models::{DynModel, extract};
+use crate::model::Core;
+use crate::models::{extract, rhs};
 
 const MAX_NX: usize = 24;
 const MAX_NU: usize = 8;
 
 /// A model padded to `MAX_NX` states and `MAX_NU` inputs.
 struct Padded {
-    model: Arc<dyn DynModel>,
+    model: Core,
     nx: usize,
     nu: usize,
 }
@@ -38,9 +37,12 @@ impl Model<f64, MAX_NX, MAX_NU> for Padded {
         x: &SVector<f64, MAX_NX>,
         u: &SVector<f64, MAX_NU>,
     ) -> marine_core::Result<SVector<f64, MAX_NX>> {
-        let d = self
-            .model
-            .rhs(t, &x.as_slice()[..self.nx], &u.as_slice()[..self.nu])?;
+        let d = rhs(
+            &self.model,
+            t,
+            &x.as_slice()[..self.nx],
+            &u.as_slice()[..self.nu],
+        )?;
         let mut out = SVector::<f64, MAX_NX>::zeros();
         out.as_mut_slice()[..self.nx].copy_from_slice(&d);
         Ok(out)

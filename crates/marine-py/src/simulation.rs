@@ -1,8 +1,6 @@
 //! Binding of `marine_core::simulation` for any model class (`crate::models`): whole trajectories and
 //! batches in Rust, batches spread over all cores with the GIL released.
 
-use std::sync::Arc;
-
 use marine_core::integrators::FixedStep;
 use numpy::ndarray::{Array2, Array3};
 use numpy::{PyArray1, PyArray2, PyArray3};
@@ -11,13 +9,14 @@ use pyo3::types::PyTuple;
 use rayon::prelude::*;
 
 use crate::convert::{IntoPy, Real, array, core_err, marine_err, scalar, shape_text, zeros};
-use crate::models::{DynModel, extract};
+use crate::model::Core;
+use crate::models::{extract, rhs};
 
 /// A fixed-step simulator of any model class of `marine_dynamics` (see `crate::models`).
 #[pyclass(module = "marine_dynamics._native", name = "Simulator", frozen)]
 pub struct Simulator {
     source: Py<PyAny>,
-    model: Arc<dyn DynModel>,
+    model: Core,
     repr: String,
     dt: f64,
     method: FixedStep,
@@ -53,7 +52,8 @@ impl Simulator {
         inputs: &[f64],
         out: &mut [f64],
     ) -> marine_core::Result<()> {
-        self.model.run(self.method, t0, self.dt, x0, inputs, out)
+        self.model
+            .simulate(self.method, t0, self.dt, x0, inputs, out)
     }
 
     fn n_u_(&self) -> usize {
@@ -124,13 +124,18 @@ impl Simulator {
     /// The state names of the simulated form.
     #[getter]
     fn state_names(&self) -> Vec<&'static str> {
-        self.model.state_names().to_vec()
+        self.model.signature().states().map(|q| q.name).collect()
     }
 
     /// The input names.
     #[getter]
     fn input_names(&self) -> Vec<&'static str> {
-        self.model.input_names().to_vec()
+        self.model
+            .signature()
+            .inputs
+            .iter()
+            .map(|s| s.quantity.name)
+            .collect()
     }
 
     #[getter]
@@ -188,7 +193,7 @@ impl Simulator {
         check_shape("u", &us, &[self.n_u_()])?;
         finite("x", &xd)?;
         finite("u", &ud)?;
-        let dx = self.model.rhs(t, &xd, &ud).py()?;
+        let dx = rhs(&self.model, t, &xd, &ud).py()?;
         if let Some(i) = dx.iter().position(|v| !v.is_finite()) {
             return Err(marine_err(format!(
                 "the derivative f(t, x, u) is not finite at this x and u (component {i} is {}): \

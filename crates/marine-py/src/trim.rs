@@ -7,7 +7,7 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 
 use crate::convert::{IntoPy, array, marine_err, shape_text};
-use crate::models::TrimSpec;
+use marine_core::model::DynTrimSpec;
 
 /// A 1-D numpy array.
 type A1<'py> = Bound<'py, PyArray1<f64>>;
@@ -69,7 +69,7 @@ pub fn trim<'py>(
     mask_len(&free_states, m.n_x(), "free_states")?;
     mask_len(&free_inputs, m.n_u(), "free_inputs")?;
     mask_len(&constrained, m.n_x(), "constrained")?;
-    let spec = TrimSpec {
+    let spec = DynTrimSpec {
         free_states: &free_states,
         free_inputs: &free_inputs,
         constrained: &constrained,

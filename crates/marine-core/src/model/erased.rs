@@ -9,7 +9,7 @@
 use alloc::boxed::Box;
 use alloc::vec::Vec;
 
-use nalgebra::{DVector, Dyn, SVector, Vector6};
+use nalgebra::{DMatrix, DVector, Dyn, SMatrix, SVector, Vector6};
 
 use super::{AttitudeForm, Model, Signature, Vessel, form_signature, vessel_derivative_into};
 use crate::error::{Error, Result, check_finite};
@@ -45,6 +45,40 @@ pub trait DynModel {
         xdot: &mut [f64],
     ) -> Result<()>;
 
+    /// Whether [`DynModel::linearize`] and the Jacobians of [`DynModel::trim`] are exact (dual
+    /// numbers, a model erased with [`erase_exact`]) rather than unavailable or central
+    /// differences.
+    fn exact_jacobians(&self) -> bool {
+        false
+    }
+
+    /// `ẋ ≈ f₀ + A δx + B δu + E δv_cⁿ` at `(x0, u0)` and the model's own current (see
+    /// [`crate::linearization`]), with run-time sizes.
+    ///
+    /// # Errors
+    /// [`Error::Shape`] for slices of the wrong length; [`Error::Unsupported`] for a model that
+    /// has no exact linearisation (the default; a model erased with [`erase_exact`] has one);
+    /// what the model reports.
+    fn linearize(&self, x0: &[f64], u0: &[f64]) -> Result<DynLinear> {
+        let _ = (x0, u0);
+        Err(Error::Unsupported {
+            what: "an exact linearisation of this erased model (erase it with erase_exact)",
+        })
+    }
+
+    /// The trim nearest to the guess `(x0, u0)` (see [`crate::trim`]), with run-time sizes:
+    /// exact Jacobians when [`DynModel::exact_jacobians`], central differences otherwise.
+    ///
+    /// # Errors
+    /// [`Error::Shape`] for slices or masks of the wrong length; [`Error::Unsupported`] for a
+    /// model without fixed sizes (the default); as [`crate::trim::trim`].
+    fn trim(&self, x0: &[f64], u0: &[f64], spec: &DynTrimSpec<'_>) -> Result<DynTrim> {
+        let _ = (x0, u0, spec);
+        Err(Error::Unsupported {
+            what: "a trim of this erased model (erase it with erase or erase_exact)",
+        })
+    }
+
     /// Simulates `inputs.len() / n_u` steps of `dt` (s) from `x0` at `t0` into `out`
     /// (`(N + 1) n_x` numbers, row `k` the state after step `k`), input `k` held over step `k`.
     ///
@@ -61,6 +95,56 @@ pub trait DynModel {
     ) -> Result<()> {
         simulate_dyn(self, method, t0, dt, x0, inputs, out)
     }
+}
+
+/// A linearisation with run-time sizes, from [`DynModel::linearize`] (the fixed-size
+/// counterpart is [`crate::linearization::LinearModel`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DynLinear {
+    /// `A = ∂f/∂x` (`n_x × n_x`; units of `ẋ` per unit of `x`).
+    pub a: DMatrix<f64>,
+    /// `B = ∂f/∂u` (`n_x × n_u`).
+    pub b: DMatrix<f64>,
+    /// `E = ∂f/∂v_cⁿ` (`n_x × 3`; per m/s of the North, East, Down current), zero for a
+    /// model without a current.
+    pub e: DMatrix<f64>,
+    /// `f₀ = f(x₀, u₀)` (`n_x`).
+    pub f0: DVector<f64>,
+}
+
+/// A trim problem with run-time sizes for [`DynModel::trim`] (the fixed-size counterpart is
+/// [`crate::trim::TrimProblem`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DynTrimSpec<'a> {
+    /// Which states the search may change (`n_x` entries).
+    pub free_states: &'a [bool],
+    /// Which inputs the search may change (`n_u` entries).
+    pub free_inputs: &'a [bool],
+    /// Which rates must equal `target` (`n_x` entries).
+    pub constrained: &'a [bool],
+    /// The target rates `ẋ*` (`n_x` entries, units of `x` per second).
+    pub target: &'a [f64],
+    /// The tolerance on the largest constrained residual (units of the rates).
+    pub tolerance: f64,
+    /// The iteration limit.
+    pub max_iterations: usize,
+}
+
+/// A trim with run-time sizes, from [`DynModel::trim`] (see [`crate::trim::Trim`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DynTrim {
+    /// The trimmed state `x*` (`n_x`).
+    pub x: Vec<f64>,
+    /// The trimmed input `u*` (`n_u`).
+    pub u: Vec<f64>,
+    /// `ẋ = f(x*, u*)` (`n_x`).
+    pub x_dot: Vec<f64>,
+    /// `max_i |ẋ[i] − ẋ*[i]|` over the constrained components.
+    pub residual: f64,
+    /// The iterations used.
+    pub iterations: usize,
+    /// Whether the Jacobians were exact (dual numbers).
+    pub exact: bool,
 }
 
 fn check_len(name: &'static str, expected: usize, got: usize) -> Result<()> {
@@ -202,12 +286,84 @@ pub fn simulate_dyn<M: DynModel + ?Sized>(
     Ok(())
 }
 
-/// A fixed-size [`Model`] behind [`DynModel`] (see [`erase`]).
-struct Erased<M, const NX: usize, const NU: usize>(M);
+/// `(A, B)` of a fixed-size model at `(x, u)`.
+type JacobiansFn<M, const NX: usize, const NU: usize> =
+    fn(
+        &M,
+        &SVector<f64, NX>,
+        &SVector<f64, NU>,
+    ) -> Result<(SMatrix<f64, NX, NX>, SMatrix<f64, NX, NU>)>;
+
+/// `(A, B, E, f₀)` of a fixed-size model at `(x, u)`.
+type LinearizeFn<M, const NX: usize, const NU: usize> =
+    fn(&M, &SVector<f64, NX>, &SVector<f64, NU>) -> Result<DynLinear>;
+
+/// The exact derivatives of an erased model (see [`erase_exact`]).
+struct Exact<M, const NX: usize, const NU: usize> {
+    jacobians: JacobiansFn<M, NX, NU>,
+    linearize: LinearizeFn<M, NX, NU>,
+}
+
+/// A fixed-size [`Model`] behind [`DynModel`] (see [`erase`] and [`erase_exact`]).
+struct Erased<M, const NX: usize, const NU: usize>(M, Option<Exact<M, NX, NU>>);
+
+fn to_array<const N: usize>(name: &'static str, v: &[bool]) -> Result<[bool; N]> {
+    check_len(name, N, v.len())?;
+    let mut a = [false; N];
+    a.copy_from_slice(v);
+    Ok(a)
+}
 
 impl<M: Model<f64, NX, NU>, const NX: usize, const NU: usize> DynModel for Erased<M, NX, NU> {
     fn signature(&self) -> Signature {
         self.0.signature()
+    }
+    fn exact_jacobians(&self) -> bool {
+        self.1.is_some()
+    }
+    fn linearize(&self, x0: &[f64], u0: &[f64]) -> Result<DynLinear> {
+        check_len("x0", NX, x0.len())?;
+        check_len("u0", NU, u0.len())?;
+        match &self.1 {
+            Some(exact) => (exact.linearize)(
+                &self.0,
+                &SVector::from_column_slice(x0),
+                &SVector::from_column_slice(u0),
+            ),
+            None => Err(Error::Unsupported {
+                what: "an exact linearisation of this erased model (erase it with erase_exact)",
+            }),
+        }
+    }
+    fn trim(&self, x0: &[f64], u0: &[f64], spec: &DynTrimSpec<'_>) -> Result<DynTrim> {
+        use crate::trim::{TrimProblem, trim, trim_with_jacobian};
+        check_len("x0", NX, x0.len())?;
+        check_len("u0", NU, u0.len())?;
+        check_len("target", NX, spec.target.len())?;
+        let problem = TrimProblem::new(
+            to_array::<NX>("free_states", spec.free_states)?,
+            to_array::<NU>("free_inputs", spec.free_inputs)?,
+            to_array::<NX>("constrained", spec.constrained)?,
+        )?
+        .with_target(SVector::from_column_slice(spec.target))
+        .with_tolerance(spec.tolerance)
+        .with_max_iterations(spec.max_iterations);
+        let x = SVector::<f64, NX>::from_column_slice(x0);
+        let u = SVector::<f64, NU>::from_column_slice(u0);
+        let t = match &self.1 {
+            Some(exact) => trim_with_jacobian(&self.0, &x, &u, &problem, |x, u| {
+                (exact.jacobians)(&self.0, x, u)
+            })?,
+            None => trim(&self.0, &x, &u, &problem)?,
+        };
+        Ok(DynTrim {
+            x: t.x.as_slice().to_vec(),
+            u: t.u.as_slice().to_vec(),
+            x_dot: t.x_dot.as_slice().to_vec(),
+            residual: t.residual,
+            iterations: t.iterations,
+            exact: self.1.is_some(),
+        })
     }
     fn n_x(&self) -> usize {
         NX
@@ -284,7 +440,44 @@ pub fn erase<M, const NX: usize, const NU: usize>(model: M) -> Box<dyn DynModel 
 where
     M: Model<f64, NX, NU> + Send + Sync + 'static,
 {
-    Box::new(Erased::<M, NX, NU>(model))
+    Box::new(Erased::<M, NX, NU>(model, None))
+}
+
+/// As [`erase`], for a model that linearises exactly ([`Linearize`](crate::linearization::Linearize):
+/// every library model and [`Craft`](crate::craft::Craft)): [`DynModel::linearize`] is
+/// available and [`DynModel::trim`] uses exact Jacobians (feature `linearize`).
+///
+/// # Example
+/// ```
+/// use marine_core::model::{DynModel, erase_exact};
+/// use marine_core::models::mariner::Mariner;
+///
+/// let ship = erase_exact::<_, 7, 1>(Mariner::new(7.7175).unwrap());
+/// let lin = ship.linearize(&[0.0; 7], &[0.0]).unwrap();
+/// assert_eq!((lin.a.nrows(), lin.b.ncols(), lin.e.ncols()), (7, 1, 3));
+/// assert!(ship.exact_jacobians());
+/// ```
+#[cfg(feature = "linearize")]
+#[cfg_attr(docsrs, doc(cfg(feature = "linearize")))]
+pub fn erase_exact<M, const NX: usize, const NU: usize>(model: M) -> Box<dyn DynModel + Send + Sync>
+where
+    M: crate::linearization::Linearize<NX, NU> + Send + Sync + 'static,
+{
+    Box::new(Erased::<M, NX, NU>(
+        model,
+        Some(Exact {
+            jacobians: |m, x, u| m.jacobians(x, u),
+            linearize: |m, x, u| {
+                let l = m.linearize(x, u)?;
+                Ok(DynLinear {
+                    a: DMatrix::from_fn(NX, NX, |i, j| l.a[(i, j)]),
+                    b: DMatrix::from_fn(NX, NU, |i, j| l.b[(i, j)]),
+                    e: DMatrix::from_fn(NX, 3, |i, j| l.e[(i, j)]),
+                    f0: DVector::from_column_slice(l.f0.as_slice()),
+                })
+            },
+        }),
+    ))
 }
 
 /// A vessel with run-time sizes (for example `Box<dyn Vessel>`) in one attitude form, as a

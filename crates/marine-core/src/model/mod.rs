@@ -49,9 +49,14 @@ pub(crate) mod testing;
 mod vessel;
 
 pub use cast::{Cast, environment_in_current, recast, vessel_cast_in_current, vessel_current};
+#[cfg(all(feature = "alloc", feature = "linearize"))]
+#[cfg_attr(docsrs, doc(cfg(feature = "linearize")))]
+pub use erased::erase_exact;
 #[cfg(feature = "alloc")]
 #[cfg_attr(docsrs, doc(cfg(feature = "alloc")))]
-pub use erased::{DynHold, DynModel, VesselModel, erase, simulate_dyn};
+pub use erased::{
+    DynHold, DynLinear, DynModel, DynTrim, DynTrimSpec, VesselModel, erase, simulate_dyn,
+};
 pub use forms::{
     Euler, Quaternion, body_from_state, check_form, form_signature, pose_rate, vessel_derivative,
     vessel_derivative_into,

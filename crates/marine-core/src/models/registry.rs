@@ -12,7 +12,20 @@ use nalgebra::Vector3;
 
 use crate::Environment;
 use crate::error::{Error, Result};
-use crate::model::{AttitudeForm, DynModel, Quaternion, erase};
+use crate::model::{AttitudeForm, DynModel, Quaternion};
+
+/// Erases a library model: exactly linearisable with feature `linearize` (see
+/// [`crate::model::erase_exact`]), else as [`crate::model::erase`].
+#[cfg(feature = "linearize")]
+fn erase<M, const NX: usize, const NU: usize>(model: M) -> Erased
+where
+    M: crate::linearization::Linearize<NX, NU> + Send + Sync + 'static,
+{
+    crate::model::erase_exact(model)
+}
+
+#[cfg(not(feature = "linearize"))]
+use crate::model::erase;
 
 /// A model-specific parameter of a registry entry.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -2,44 +2,19 @@
 //!
 //! Only conversions: the physics lives in `marine_core::models::clarke83`.
 
-use std::sync::Arc;
-
-use marine_core::model::Model;
-use marine_core::models::clarke83::{self, Clarke83 as CoreClarke83, Clarke83Params, Rudder};
-use marine_core::nalgebra::{SVector, Vector2};
+use marine_core::models::clarke83::{Clarke83 as CoreClarke83, Clarke83Params, Rudder};
+use marine_core::nalgebra::SVector;
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
 use crate::convert::{IntoPy, scalar, to_py1, to_py2, vector};
 use crate::hydrostatics::environment;
-use crate::models::{DynModel, Simulable, erase_linearizable, unsupported_attitude};
 
 /// The Clarke (1983) ship (see `marine_dynamics.models.clarke83`).
-#[pyclass(module = "marine_dynamics._native", name = "Clarke83", frozen)]
+#[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "Clarke83", frozen)]
 pub struct Clarke83 {
-    model: CoreClarke83<f64>,
-}
-
-impl Simulable for Clarke83 {
-    fn sim_model(&self, attitude: &str) -> PyResult<Arc<dyn DynModel>> {
-        match attitude {
-            "euler" => Ok(erase_linearizable::<_, 6, 2>(
-                self.model.clone(),
-                &clarke83::STATE_NAMES,
-                &clarke83::INPUT_NAMES,
-            )),
-            other => Err(unsupported_attitude("Clarke83", other, &["euler"])),
-        }
-    }
-
-    fn repr_string(&self) -> String {
-        let p = self.model.params();
-        format!(
-            "Clarke83(L={}, B={}, T={}, Cb={}, R66={}, xg={}, T_surge={})",
-            p.length, p.beam, p.draft, p.block_coefficient, p.r66, p.xg, p.t_surge
-        )
-    }
+    pub(crate) model: CoreClarke83<f64>,
 }
 
 #[pymethods]
@@ -51,6 +26,7 @@ impl Clarke83 {
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
+        py: Python<'_>,
         length: f64,
         beam: f64,
         draft: f64,
@@ -62,7 +38,7 @@ impl Clarke83 {
         rudder_lift_slope: Option<f64>,
         rudder_x: Option<f64>,
         water_density: Option<f64>,
-    ) -> PyResult<Self> {
+    ) -> PyResult<pyo3::PyClassInitializer<Self>> {
         let length = scalar(length, "length")?;
         let beam = scalar(beam, "beam")?;
         let draft = scalar(draft, "draft")?;
@@ -82,21 +58,10 @@ impl Clarke83 {
             },
         };
         let env = environment(water_density, None, None)?;
-        Ok(Self {
+        Self {
             model: CoreClarke83::new(params, env).py()?,
-        })
-    }
-
-    /// `x_dot` for `x = [x, y, psi, u, v, r]`, `u = [X, delta]`.
-    fn derivative<'py>(
-        &self,
-        py: Python<'py>,
-        x: &Bound<'py, PyAny>,
-        u: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let x: SVector<f64, 6> = vector(x, "x")?;
-        let u: Vector2<f64> = vector(u, "u")?;
-        Ok(to_py1(py, &self.model.derivative(0.0, &x, &u).py()?))
+        }
+        .init(py)
     }
 
     /// `U = sqrt(u^2 + v^2)` (m/s).
@@ -146,21 +111,22 @@ impl Clarke83 {
     fn mass(&self) -> f64 {
         self.model.mass()
     }
+}
 
-    #[getter]
-    fn state_names(&self) -> Vec<&'static str> {
-        clarke83::STATE_NAMES.to_vec()
+impl crate::models::Row for Clarke83 {
+    fn repr_string(&self) -> String {
+        let p = self.model.params();
+        format!(
+            "Clarke83(L={}, B={}, T={}, Cb={}, R66={}, xg={}, T_surge={})",
+            p.length, p.beam, p.draft, p.block_coefficient, p.r66, p.xg, p.t_surge
+        )
     }
 
-    #[getter]
-    fn input_names(&self) -> Vec<&'static str> {
-        clarke83::INPUT_NAMES.to_vec()
-    }
-
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
-        let m = &slf.get().model;
+    fn args<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
+        let m = &self.model;
         let p = m.params();
         let args = (
             p.length,
@@ -175,11 +141,41 @@ impl Clarke83 {
             p.rudder.x,
             m.environment().water_density,
         )
-            .into_pyobject(slf.py())?;
-        Ok((slf.get_type().into_any(), args))
+            .into_pyobject(py)?;
+        Ok((args, None))
     }
+}
 
-    fn __repr__(&self) -> String {
-        self.repr_string()
-    }
+impl Clarke83 {
+    /// The stub of this class's own members in `_native.pyi` (see `python/tools/gen_stubs.py`).
+    pub const STUB: &str = r#"
+    """The Clarke (1983) linear maneuvering model (see ``marine_dynamics.models.clarke83``)."""
+
+    def __new__(
+        cls,
+        length: float,
+        beam: float,
+        draft: float,
+        block_coefficient: float,
+        r66: float,
+        xg: float,
+        t_surge: float | None = None,
+        rudder_area: float | None = None,
+        rudder_lift_slope: float | None = None,
+        rudder_x: float | None = None,
+        water_density: float | None = None,
+    ) -> Clarke83: ...
+    def speed(self, x: ArrayLike) -> float:
+        """``U = sqrt(u^2 + v^2)`` (m/s)."""
+    def mass_matrix(self) -> _F:
+        """The mass matrix ``M``, shape (3, 3)."""
+    def damping_matrix(self, speed: float) -> _F:
+        """``N(U)`` at the speed ``U`` (m/s), shape (3, 3)."""
+    def rudder_force(self, speed: float, delta: float) -> _F:
+        """The rudder force ``[0, Y, N]`` (N, N m) at speed ``U`` (m/s) and rudder angle (rad)."""
+    @property
+    def length(self) -> float: ...
+    @property
+    def mass(self) -> float: ...
+"#;
 }

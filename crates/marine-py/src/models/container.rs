@@ -2,68 +2,36 @@
 //!
 //! Only conversions: the physics lives in `marine_core::models::container`.
 
-use std::sync::Arc;
-
-use marine_core::model::Model;
 use marine_core::models::container::{
-    self, Container as CoreContainer, LinearContainer as CoreLinearContainer,
+    Container as CoreContainer, LinearContainer as CoreLinearContainer,
 };
-use marine_core::nalgebra::{SVector, Vector1, Vector2};
+use marine_core::nalgebra::SVector;
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
 use crate::convert::{IntoPy, scalar, to_py1, to_py2, vector};
 use crate::hydrostatics::environment;
-use crate::models::{DynModel, Simulable, erase_linearizable, unsupported_attitude};
 
 type Py1<'py> = Bound<'py, PyArray1<f64>>;
 type Py2<'py> = Bound<'py, PyArray2<f64>>;
 
 /// The Son & Nomoto container ship (see `marine_dynamics.models.container`).
-#[pyclass(module = "marine_dynamics._native", name = "Container", frozen)]
+#[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "Container", frozen)]
 pub struct Container {
-    model: CoreContainer<f64>,
-}
-
-impl Simulable for Container {
-    fn sim_model(&self, attitude: &str) -> PyResult<Arc<dyn DynModel>> {
-        match attitude {
-            "euler" => Ok(erase_linearizable::<_, 10, 2>(
-                self.model.clone(),
-                &container::STATE_NAMES,
-                &container::INPUT_NAMES,
-            )),
-            other => Err(unsupported_attitude("Container", other, &["euler"])),
-        }
-    }
-
-    fn repr_string(&self) -> String {
-        format!("Container(gravity={})", self.model.environment().gravity)
-    }
+    pub(crate) model: CoreContainer<f64>,
 }
 
 #[pymethods]
 impl Container {
     #[new]
     #[pyo3(signature = (gravity = None))]
-    fn new(gravity: Option<f64>) -> PyResult<Self> {
+    fn new(py: Python<'_>, gravity: Option<f64>) -> PyResult<pyo3::PyClassInitializer<Self>> {
         let env = environment(None, gravity, None)?;
-        Ok(Self {
+        Self {
             model: CoreContainer::new(env).py()?,
-        })
-    }
-
-    /// `x_dot` for `x = [x, y, phi, psi, u, v, p, r, delta, n]`, `u = [delta_c, n_c]`.
-    fn derivative<'py>(
-        &self,
-        py: Python<'py>,
-        x: &Bound<'py, PyAny>,
-        u: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let x: SVector<f64, 10> = vector(x, "x")?;
-        let u: Vector2<f64> = vector(u, "u")?;
-        Ok(to_py1(py, &self.model.derivative(0.0, &x, &u).py()?))
+        }
+        .init(py)
     }
 
     /// `U = sqrt(u^2 + v^2)` (m/s).
@@ -101,72 +69,23 @@ impl Container {
     fn max_shaft_speed(&self) -> f64 {
         self.model.max_shaft_speed()
     }
-
-    #[getter]
-    fn state_names(&self) -> Vec<&'static str> {
-        container::STATE_NAMES.to_vec()
-    }
-
-    #[getter]
-    fn input_names(&self) -> Vec<&'static str> {
-        container::INPUT_NAMES.to_vec()
-    }
-
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
-        let args = (slf.get().model.environment().gravity,).into_pyobject(slf.py())?;
-        Ok((slf.get_type().into_any(), args))
-    }
-
-    fn __repr__(&self) -> String {
-        self.repr_string()
-    }
 }
 
 /// The linearised container ship, MSS `Lcontainer` (see `marine_dynamics.models.lcontainer`).
-#[pyclass(module = "marine_dynamics._native", name = "LinearContainer", frozen)]
+#[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "LinearContainer", frozen)]
 pub struct LinearContainer {
-    model: CoreLinearContainer<f64>,
-}
-
-impl Simulable for LinearContainer {
-    fn sim_model(&self, attitude: &str) -> PyResult<Arc<dyn DynModel>> {
-        match attitude {
-            "euler" => Ok(erase_linearizable::<_, 9, 1>(
-                self.model.clone(),
-                &container::LINEAR_STATE_NAMES,
-                &container::LINEAR_INPUT_NAMES,
-            )),
-            other => Err(unsupported_attitude("LinearContainer", other, &["euler"])),
-        }
-    }
-
-    fn repr_string(&self) -> String {
-        format!("LinearContainer(u0={})", self.model.nominal_speed())
-    }
+    pub(crate) model: CoreLinearContainer<f64>,
 }
 
 #[pymethods]
 impl LinearContainer {
     #[new]
     #[pyo3(signature = (u0 = 7.0))]
-    fn new(u0: f64) -> PyResult<Self> {
-        Ok(Self {
+    fn new(py: Python<'_>, u0: f64) -> PyResult<pyo3::PyClassInitializer<Self>> {
+        Self {
             model: CoreLinearContainer::new(u0).py()?,
-        })
-    }
-
-    /// `x_dot` for `x = [x, y, phi, psi, u, v, p, r, delta]`, `u = [delta_c]`.
-    fn derivative<'py>(
-        &self,
-        py: Python<'py>,
-        x: &Bound<'py, PyAny>,
-        u: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let x: SVector<f64, 9> = vector(x, "x")?;
-        let u: Vector1<f64> = vector(u, "u")?;
-        Ok(to_py1(py, &self.model.derivative(0.0, &x, &u).py()?))
+        }
+        .init(py)
     }
 
     /// `U = sqrt(U0^2 + v^2)` (m/s) for the sway speed `v`.
@@ -201,25 +120,76 @@ impl LinearContainer {
     fn max_rudder_rate(&self) -> f64 {
         self.model.rudder().max_rate
     }
+}
 
-    #[getter]
-    fn state_names(&self) -> Vec<&'static str> {
-        container::LINEAR_STATE_NAMES.to_vec()
+impl crate::models::Row for Container {
+    fn repr_string(&self) -> String {
+        format!("Container(gravity={})", self.model.environment().gravity)
     }
 
-    #[getter]
-    fn input_names(&self) -> Vec<&'static str> {
-        container::LINEAR_INPUT_NAMES.to_vec()
+    fn args<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
+        let args = (self.model.environment().gravity,).into_pyobject(py)?;
+        Ok((args, None))
+    }
+}
+
+impl crate::models::Row for LinearContainer {
+    fn repr_string(&self) -> String {
+        format!("LinearContainer(u0={})", self.model.nominal_speed())
     }
 
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
-        let args = (slf.get().model.nominal_speed(),).into_pyobject(slf.py())?;
-        Ok((slf.get_type().into_any(), args))
+    fn args<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
+        let args = (self.model.nominal_speed(),).into_pyobject(py)?;
+        Ok((args, None))
     }
+}
 
-    fn __repr__(&self) -> String {
-        self.repr_string()
-    }
+impl Container {
+    /// The stub of this class's own members in `_native.pyi` (see `python/tools/gen_stubs.py`).
+    pub const STUB: &str = r#"
+    """The Son & Nomoto container ship (see ``marine_dynamics.models.container``); pickles."""
+
+    def __new__(cls, gravity: float | None = None) -> Container: ...
+    def speed(self, x: ArrayLike) -> float:
+        """``U = sqrt(u^2 + v^2)`` (m/s)."""
+    def mass_matrix_prime(self) -> _F:
+        """The non-dimensional sway-roll-yaw mass matrix, shape (3, 3)."""
+    @property
+    def gravity(self) -> float: ...
+    @property
+    def length(self) -> float: ...
+    @property
+    def max_rudder_angle(self) -> float: ...
+    @property
+    def max_rudder_rate(self) -> float: ...
+    @property
+    def max_shaft_speed(self) -> float: ...
+"#;
+}
+
+impl LinearContainer {
+    /// The stub of this class's own members in `_native.pyi` (see `python/tools/gen_stubs.py`).
+    pub const STUB: &str = r#"
+    """MSS ``Lcontainer`` (see ``marine_dynamics.models.linear_container``); pickles."""
+
+    def __new__(cls, u0: float = 7.0) -> LinearContainer: ...
+    def speed(self, v: float) -> float:
+        """``U = sqrt(U0^2 + v^2)`` (m/s)."""
+    def system_matrices(self) -> tuple[_F, _F, _F]:
+        """``(A_nu, A_eta, b)``: ``nu_dot = A_nu nu + A_eta eta + b delta`` at ``v = 0``."""
+    def prime_matrices(self) -> tuple[_F, _F, _F, _F]:
+        """``(M', N', G', b')`` of MSS Lcontainer."""
+    @property
+    def nominal_speed(self) -> float: ...
+    @property
+    def max_rudder_angle(self) -> float: ...
+    @property
+    def max_rudder_rate(self) -> float: ...
+"#;
 }

@@ -1,31 +1,28 @@
-//! Bindings of the complete vehicle models of `marine_core::models`, and the type-erased model
-//! interface the `Simulator` steps.
+//! Bindings of the complete vehicle models of `marine_core::models`: one table row per model.
 //!
-//! ## How a model is bound (the pattern every model file follows)
-//! 1. A frozen `#[pyclass]` in its own file (`models/<name>.rs`) owns the core model (`f64`).
-//! 2. It implements [`Simulable`]: `sim_model(attitude)` returns the model erased to
-//!    [`DynModel`] with [`erase`] (for each attitude form it supports; an unsupported form is a
-//!    `MarineError`), and `repr_string()`.
-//! 3. Its `#[pymethods]` expose `derivative(x, u)` (use [`derivative_py`]), `state_names`,
-//!    `input_names`, the model's accessors (mass matrix, limits, …) and `__reduce__` (pickling
-//!    by constructor arguments).
-//! 4. The class is added to [`register`] and to the list in [`extract`], so that
-//!    `Simulator(model, dt)` accepts it.
+//! ## How a model is bound
+//! 1. A frozen `#[pyclass(extends = Model)]` in its own file (`models/<name>.rs`) owns the core
+//!    model (`f64`) in a field `model`, implements [`Row`] (its `repr` text and the arguments
+//!    that rebuild it) and has a `#[new]` that ends in `Self { model }.init(py)`; its own
+//!    `#[pymethods]` hold only what is specific to it (mass matrix, limits, …) and its
+//!    `STUB` text lists them for `_native.pyi`.
+//! 2. One row in [`model_table!`] below names the class and its attitude forms with their
+//!    sizes. Everything common — `derivative`, names, units, roles, limits, `__repr__`,
+//!    `__reduce__`, the `Simulator`, trials, trim and linearisation — comes from the base
+//!    class [`Model`](crate::model::Model) and the row.
 //!
-//! The erasure is per run, not per step: [`DynModel::run`] is monomorphic inside, so a
+//! The erased model is per form, not per step: `DynModel::simulate` is monomorphic inside, so a
 //! trajectory or a batch runs at the speed of the Rust model.
 
 use std::sync::Arc;
 
-use marine_core::integrators::FixedStep;
-use marine_core::linearization::{LinearModel, Linearize};
-use marine_core::model::Model;
-use marine_core::nalgebra::{DMatrix, DVector, SMatrix, SVector};
-use marine_core::simulation;
-use numpy::PyArray1;
+use marine_core::model::erase_exact;
+use marine_core::nalgebra::SVector;
 use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyTuple};
 
-use crate::convert::{IntoPy, array, marine_err, shape_text};
+use crate::convert::{array, marine_err, shape_text};
+use crate::model::{Core, Form, Model};
 
 pub mod clarke83;
 pub mod container;
@@ -43,342 +40,175 @@ pub mod supply;
 pub mod tanker;
 pub mod torpedo;
 
-pub use clarke83::Clarke83;
-pub use container::{Container, LinearContainer};
-pub use dsrv::Dsrv;
-pub use mariner::Mariner;
-pub use navalvessel::NavalVessel;
-pub use norrbin::Norrbin;
-pub use npsauv::NpsAuv;
-pub use osv::Osv;
-pub use otter::Otter;
-pub use remus100::Remus100;
-pub use remus100_prestero::Remus100Prestero;
-pub use semisub::Semisub;
-pub use supply::{Supply, SupplyPropelled};
-pub use tanker::Tanker;
-pub use torpedo::Torpedo;
-
-/// A model with `n_x` states and `n_u` inputs behind flat `f64` slices.
-pub trait DynModel: Send + Sync {
-    /// The number of states.
-    fn n_x(&self) -> usize;
-    /// The number of inputs.
-    fn n_u(&self) -> usize;
-    /// Where a unit quaternion sits in the state, if the form has one.
-    fn quaternion_index(&self) -> Option<usize>;
-    /// The state names, in order.
-    fn state_names(&self) -> &'static [&'static str];
-    /// The input names, in order.
-    fn input_names(&self) -> &'static [&'static str];
-    /// `ẋ = f(t, x, u)`; `x` and `u` have lengths `n_x` and `n_u` (checked by the caller).
-    fn rhs(&self, t: f64, x: &[f64], u: &[f64]) -> marine_core::Result<Vec<f64>>;
-    /// `(A, B, E, f₀)` at `(x0, u0)`, exact by dual numbers, for the models that implement
-    /// `marine_core::linearization::Linearize` (bound with [`erase_linearizable`]); `None`
-    /// for the others.
-    fn linearize(&self, x0: &[f64], u0: &[f64]) -> Option<marine_core::Result<Linearized>>;
-    /// Whether [`DynModel::linearize`] is available.
-    fn linearizes_exactly(&self) -> bool;
-    /// The trim nearest to `(x0, u0)` (`marine_core::trim`), with exact Jacobians when the
-    /// model linearises exactly and central differences otherwise; the masks have lengths
-    /// `n_x`, `n_u`, `n_x` and `target` length `n_x` (checked by the caller).
-    fn trim(&self, x0: &[f64], u0: &[f64], spec: &TrimSpec<'_>) -> marine_core::Result<Trimmed>;
-    /// Simulates `inputs.len() / n_u` steps into `out` (`(N + 1) n_x` numbers, `out[..n_x] = x0`).
-    fn run(
-        &self,
-        method: FixedStep,
-        t0: f64,
-        dt: f64,
-        x0: &[f64],
-        inputs: &[f64],
-        out: &mut [f64],
-    ) -> marine_core::Result<()>;
-}
-
-/// A trim problem with run-time sizes (see `marine_core::trim::TrimProblem`).
-pub struct TrimSpec<'a> {
-    /// Which states may change (`n_x`).
-    pub free_states: &'a [bool],
-    /// Which inputs may change (`n_u`).
-    pub free_inputs: &'a [bool],
-    /// Which rates must equal `target` (`n_x`).
-    pub constrained: &'a [bool],
-    /// The target rates (`n_x`).
-    pub target: &'a [f64],
-    /// The tolerance on the largest constrained residual.
-    pub tolerance: f64,
-    /// The iteration limit.
-    pub max_iterations: usize,
-}
-
-/// A trim with run-time sizes (see `marine_core::trim::Trim`).
-pub struct Trimmed {
-    /// The trimmed state.
-    pub x: Vec<f64>,
-    /// The trimmed input.
-    pub u: Vec<f64>,
-    /// `f(x, u)`.
-    pub x_dot: Vec<f64>,
-    /// The largest constrained residual.
-    pub residual: f64,
-    /// The iterations used.
-    pub iterations: usize,
-    /// Whether the Jacobians were exact (dual numbers).
-    pub exact: bool,
-}
-
-/// `A`, `B`, `E`, `f₀` of a linearisation, sized at run time.
-pub struct Linearized {
-    /// `∂f/∂x` (n_x × n_x).
-    pub a: DMatrix<f64>,
-    /// `∂f/∂u` (n_x × n_u).
-    pub b: DMatrix<f64>,
-    /// `∂f/∂v_cⁿ` (n_x × 3).
-    pub e: DMatrix<f64>,
-    /// `f(x₀, u₀)`.
-    pub f0: DVector<f64>,
-}
-
-type LinearizeFn<M, const NX: usize, const NU: usize> =
-    fn(&M, &SVector<f64, NX>, &SVector<f64, NU>) -> marine_core::Result<LinearModel<NX, NU>>;
-
-/// `(∂f/∂x, ∂f/∂u)` of a model (exact, dual numbers).
-type JacobiansFn<M, const NX: usize, const NU: usize> =
-    fn(
-        &M,
-        &SVector<f64, NX>,
-        &SVector<f64, NU>,
-    ) -> marine_core::Result<(SMatrix<f64, NX, NX>, SMatrix<f64, NX, NU>)>;
-
-/// A `Model<f64, NX, NU>` model with its state and input names.
-struct Erased<M, const NX: usize, const NU: usize> {
-    model: M,
-    state_names: &'static [&'static str],
-    input_names: &'static [&'static str],
-    linearize: Option<LinearizeFn<M, NX, NU>>,
-    jacobians: Option<JacobiansFn<M, NX, NU>>,
-}
-
-/// Erases a model to a [`DynModel`] (the names label trajectory columns).
-#[allow(dead_code)] // every library model casts now and binds with `erase_linearizable`
-pub fn erase<M, const NX: usize, const NU: usize>(
-    model: M,
-    state_names: &'static [&'static str],
-    input_names: &'static [&'static str],
-) -> Arc<dyn DynModel>
-where
-    M: Model<f64, NX, NU> + Send + Sync + 'static,
-{
-    debug_assert_eq!(state_names.len(), NX);
-    debug_assert_eq!(input_names.len(), NU);
-    Arc::new(Erased::<M, NX, NU> {
-        model,
-        state_names,
-        input_names,
-        linearize: None,
-        jacobians: None,
-    })
-}
-
-/// As [`erase`], for a model that also linearises exactly (`Linearize`).
-pub fn erase_linearizable<M, const NX: usize, const NU: usize>(
-    model: M,
-    state_names: &'static [&'static str],
-    input_names: &'static [&'static str],
-) -> Arc<dyn DynModel>
-where
-    M: Linearize<NX, NU> + Send + Sync + 'static,
-{
-    debug_assert_eq!(state_names.len(), NX);
-    debug_assert_eq!(input_names.len(), NU);
-    Arc::new(Erased::<M, NX, NU> {
-        model,
-        state_names,
-        input_names,
-        linearize: Some(|m, x, u| m.linearize(x, u)),
-        jacobians: Some(|m, x, u| m.jacobians(x, u)),
-    })
-}
-
-fn step_reason(e: &marine_core::Error) -> &'static str {
-    match e {
-        marine_core::Error::EulerSingularity { .. } => {
-            "Euler-angle singularity (pitch near +-90 deg); use attitude='quaternion'"
-        }
-        marine_core::Error::NonFiniteState { .. } => {
-            "the state became non-finite (NaN or infinity)"
-        }
-        marine_core::Error::NonFinite { .. } => "a non-finite value in the model's derivative",
-        _ => "the model or integrator reported an error",
-    }
-}
-
-impl<M, const NX: usize, const NU: usize> DynModel for Erased<M, NX, NU>
-where
-    M: Model<f64, NX, NU> + Send + Sync,
-{
-    fn n_x(&self) -> usize {
-        NX
-    }
-
-    fn n_u(&self) -> usize {
-        NU
-    }
-
-    fn quaternion_index(&self) -> Option<usize> {
-        self.model.quaternion_index()
-    }
-
-    fn state_names(&self) -> &'static [&'static str] {
-        self.state_names
-    }
-
-    fn input_names(&self) -> &'static [&'static str] {
-        self.input_names
-    }
-
-    fn rhs(&self, t: f64, x: &[f64], u: &[f64]) -> marine_core::Result<Vec<f64>> {
-        let dx = self.model.derivative(
-            t,
-            &SVector::<f64, NX>::from_column_slice(x),
-            &SVector::<f64, NU>::from_column_slice(u),
-        )?;
-        Ok(dx.as_slice().to_vec())
-    }
-
-    fn linearizes_exactly(&self) -> bool {
-        self.linearize.is_some()
-    }
-
-    fn linearize(&self, x0: &[f64], u0: &[f64]) -> Option<marine_core::Result<Linearized>> {
-        let f = self.linearize?;
-        let x = SVector::<f64, NX>::from_column_slice(x0);
-        let u = SVector::<f64, NU>::from_column_slice(u0);
-        Some(f(&self.model, &x, &u).map(|l| Linearized {
-            a: DMatrix::from_fn(NX, NX, |i, j| l.a[(i, j)]),
-            b: DMatrix::from_fn(NX, NU, |i, j| l.b[(i, j)]),
-            e: DMatrix::from_fn(NX, 3, |i, j| l.e[(i, j)]),
-            f0: DVector::from_column_slice(l.f0.as_slice()),
-        }))
-    }
-
-    fn trim(&self, x0: &[f64], u0: &[f64], spec: &TrimSpec<'_>) -> marine_core::Result<Trimmed> {
-        use marine_core::trim::{TrimProblem, trim, trim_with_jacobian};
-        let mut free_states = [false; NX];
-        free_states.copy_from_slice(spec.free_states);
-        let mut free_inputs = [false; NU];
-        free_inputs.copy_from_slice(spec.free_inputs);
-        let mut constrained = [false; NX];
-        constrained.copy_from_slice(spec.constrained);
-        let problem = TrimProblem::new(free_states, free_inputs, constrained)?
-            .with_target(SVector::<f64, NX>::from_column_slice(spec.target))
-            .with_tolerance(spec.tolerance)
-            .with_max_iterations(spec.max_iterations);
-        let x = SVector::<f64, NX>::from_column_slice(x0);
-        let u = SVector::<f64, NU>::from_column_slice(u0);
-        let t = match self.jacobians {
-            Some(f) => {
-                trim_with_jacobian(&self.model, &x, &u, &problem, |x, u| f(&self.model, x, u))?
-            }
-            None => trim(&self.model, &x, &u, &problem)?,
-        };
-        Ok(Trimmed {
-            x: t.x.as_slice().to_vec(),
-            u: t.u.as_slice().to_vec(),
-            x_dot: t.x_dot.as_slice().to_vec(),
-            residual: t.residual,
-            iterations: t.iterations,
-            exact: self.jacobians.is_some(),
-        })
-    }
-
-    fn run(
-        &self,
-        method: FixedStep,
-        t0: f64,
-        dt: f64,
-        x0: &[f64],
-        inputs: &[f64],
-        out: &mut [f64],
-    ) -> marine_core::Result<()> {
-        let n = inputs.len() / NU;
-        let mut x = SVector::<f64, NX>::from_column_slice(x0);
-        out[..NX].copy_from_slice(x.as_slice());
-        // Step by step so that no intermediate Vec of states is needed.
-        for k in 0..n {
-            let u = SVector::<f64, NU>::from_column_slice(&inputs[NU * k..NU * k + NU]);
-            let t = t0 + k as f64 * dt;
-            x = simulation::step(&self.model, method, t, dt, &x, &u).map_err(|e| {
-                marine_core::Error::StepFailed {
-                    step: k,
-                    t,
-                    reason: step_reason(&e),
-                }
-            })?;
-            out[(k + 1) * NX..(k + 2) * NX].copy_from_slice(x.as_slice());
-        }
-        Ok(())
-    }
-}
-
-/// A model class that the `Simulator` can step.
-pub trait Simulable {
-    /// The model in the attitude form `attitude` (`"euler"` or `"quaternion"`).
-    ///
-    /// # Errors
-    /// `MarineError` for a form the model does not have.
-    fn sim_model(&self, attitude: &str) -> PyResult<Arc<dyn DynModel>>;
+/// What a table row's class provides besides its forms: its `repr` and how to rebuild it.
+pub trait Row {
     /// The `repr` text.
     fn repr_string(&self) -> String;
+    /// `(args, kwargs)` with `type(self)(*args, **kwargs)` equal to `self`.
+    ///
+    /// # Errors
+    /// A Python error converting the arguments.
+    fn args<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, PyDict>>)>;
+    /// The constructor `__reduce__` calls, if not the class itself (`"from_json"`).
+    const CTOR: Option<&'static str> = None;
 }
 
-/// The error for an attitude form a model does not have.
-pub fn unsupported_attitude(model: &str, attitude: &str, forms: &[&str]) -> PyErr {
-    marine_err(format!(
-        "attitude must be one of {forms:?} for {model}, got {attitude:?}"
+/// One attitude form of a core model, erased (exact Jacobians: every model is `Linearize`).
+pub fn form<M, const NX: usize, const NU: usize>(name: &'static str, model: M) -> Form
+where
+    M: marine_core::linearization::Linearize<NX, NU> + Send + Sync + 'static,
+{
+    Form {
+        name,
+        model: Arc::from(erase_exact::<M, NX, NU>(model)),
+    }
+}
+
+/// A table row's static description, for `_model_table()` and the stub generator.
+pub struct RowInfo {
+    /// The Python class name.
+    pub class: &'static str,
+    /// The attitude forms `(name, n_x, n_u)`, default first.
+    pub forms: &'static [(&'static str, usize, usize)],
+    /// The stub text of the class's own members (constructor and extras).
+    pub stub: &'static str,
+}
+
+/// The model table: one row per Python model class, `Class => module: [form(n_x, n_u), …]`.
+/// It generates each class's `init` (the base `Model` with its forms), the registration, and
+/// `_model_table()` (read by `python/tools/gen_stubs.py`).
+macro_rules! model_table {
+    ($($class:ident => $module:ident : [$($form:ident ($nx:literal, $nu:literal)),+ $(,)?]),+ $(,)?) => {
+        $(
+            impl $module::$class {
+                /// The instance with its base `Model` (every form erased).
+                ///
+                /// # Errors
+                /// A Python error converting the constructor arguments.
+                pub(crate) fn init(self, py: Python<'_>) -> PyResult<pyo3::PyClassInitializer<Self>> {
+                    let forms = vec![$(form::<_, $nx, $nu>(stringify!($form), self.model.clone())),+];
+                    let (args, kwargs) = Row::args(&self, py)?;
+                    let base = Model::new(
+                        stringify!($class),
+                        forms,
+                        Row::repr_string(&self),
+                        args,
+                        kwargs,
+                        <Self as Row>::CTOR,
+                    );
+                    Ok(pyo3::PyClassInitializer::from(base).add_subclass(self))
+                }
+            }
+        )+
+
+        /// Every row of the table.
+        pub const TABLE: &[RowInfo] = &[$(RowInfo {
+            class: stringify!($class),
+            forms: &[$((stringify!($form), $nx, $nu)),+],
+            stub: $module::$class::STUB,
+        }),+];
+
+        /// Registers the base class and every model class.
+        pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+            crate::model::register(m)?;
+            m.add_function(wrap_pyfunction!(model_names, m)?)?;
+            m.add_function(wrap_pyfunction!(_model_table, m)?)?;
+            $(m.add_class::<$module::$class>()?;)+
+            Ok(())
+        }
+    };
+}
+
+model_table! {
+    Remus100 => remus100: [euler(12, 3), quaternion(13, 3)],
+    Remus100Prestero => remus100_prestero: [euler(12, 3), quaternion(13, 3)],
+    NpsAuv => npsauv: [euler(17, 5), quaternion(18, 5)],
+    Torpedo => torpedo: [euler(17, 5), quaternion(18, 5)],
+    Otter => otter: [euler(14, 2), quaternion(15, 2)],
+    Osv => osv: [euler(12, 6), quaternion(13, 6)],
+    Semisub => semisub: [euler(12, 6), quaternion(13, 6)],
+    Craft => craft: [euler(12, 6), quaternion(13, 6)],
+    Dsrv => dsrv: [euler(5, 1)],
+    Supply => supply: [euler(6, 3)],
+    SupplyPropelled => supply: [euler(12, 6)],
+    Clarke83 => clarke83: [euler(6, 2)],
+    Mariner => mariner: [euler(7, 1)],
+    Container => container: [euler(10, 2)],
+    LinearContainer => container: [euler(9, 1)],
+    Tanker => tanker: [euler(8, 2)],
+    NavalVessel => navalvessel: [euler(8, 4)],
+    Norrbin => norrbin: [euler(5, 1), maneuvering(7, 1)],
+}
+
+use crate::craft;
+
+/// The table as Python data: `[{"class", "forms": [(name, n_x, n_u)], "stub"}]`, for the stub
+/// generator.
+#[pyfunction]
+fn _model_table(py: Python<'_>) -> PyResult<Vec<Bound<'_, PyDict>>> {
+    TABLE
+        .iter()
+        .map(|r| {
+            let d = PyDict::new(py);
+            d.set_item("class", r.class)?;
+            d.set_item("forms", r.forms.to_vec())?;
+            d.set_item("stub", r.stub)?;
+            Ok(d)
+        })
+        .collect()
+}
+
+/// The base `Model` of any model object the `Simulator` accepts.
+///
+/// # Errors
+/// `MarineError` when `obj` is not a `Model`.
+pub fn base<'a, 'py>(obj: &'a Bound<'py, PyAny>) -> PyResult<&'a Bound<'py, Model>> {
+    obj.cast::<Model>().map_err(|_| {
+        marine_err(format!(
+            "craft must be a Craft or a model of marine_dynamics.models, got {}",
+            obj.get_type()
+                .name()
+                .map(|n| n.to_string())
+                .unwrap_or_else(|_| "?".into())
+        ))
+    })
+}
+
+/// The erased model in the form `attitude` and the `repr` of any `Model`.
+///
+/// # Errors
+/// `MarineError` when `obj` is not a `Model`, or the form is not available.
+pub fn extract(obj: &Bound<'_, PyAny>, attitude: &str) -> PyResult<(Core, String)> {
+    let m = base(obj)?.get();
+    Ok((m.form(attitude)?, m.repr_text().to_string()))
+}
+
+/// `(state_names, input_names)` of the form of `model` with `n_x` states (the default form
+/// when `n_x` is `None` or matches no form).
+#[pyfunction]
+#[pyo3(signature = (model, n_x = None))]
+pub fn model_names(
+    model: &Bound<'_, PyAny>,
+    n_x: Option<usize>,
+) -> PyResult<(Vec<&'static str>, Vec<&'static str>)> {
+    let sig = base(model)?.get().form_by_len(n_x).signature();
+    Ok((
+        sig.states().map(|q| q.name).collect(),
+        sig.inputs.iter().map(|s| s.quantity.name).collect(),
     ))
 }
 
-/// The erased model and `repr` of any model object the `Simulator` accepts.
+/// `ẋ = f(t, x, u)` of an erased model into a new vector (shapes checked by the caller).
 ///
 /// # Errors
-/// `MarineError` when `obj` is not a model class, or the form is not available.
-pub fn extract(obj: &Bound<'_, PyAny>, attitude: &str) -> PyResult<(Arc<dyn DynModel>, String)> {
-    fn get<C>(c: &Bound<'_, C>, attitude: &str) -> PyResult<(Arc<dyn DynModel>, String)>
-    where
-        C: Simulable + Sync + pyo3::PyClass<Frozen = pyo3::pyclass::boolean_struct::True>,
-    {
-        let r = c.get();
-        Ok((r.sim_model(attitude)?, r.repr_string()))
-    }
-    macro_rules! try_classes {
-        ($($class:ty),* $(,)?) => {
-            $(
-                if let Ok(c) = obj.cast::<$class>() {
-                    return get(c, attitude);
-                }
-            )*
-        };
-    }
-    // Every bound model class, one per line.
-    try_classes!(Supply, SupplyPropelled, Semisub, Clarke83);
-    try_classes!(crate::craft::Craft, Remus100, Otter, Torpedo,);
-    try_classes!(NpsAuv, Dsrv, Osv, Remus100Prestero);
-    try_classes!(
-        Mariner,
-        Container,
-        LinearContainer,
-        Tanker,
-        NavalVessel,
-        Norrbin,
-    );
-    Err(marine_err(format!(
-        "craft must be a Craft or a model of marine_dynamics.models, got {}",
-        obj.get_type()
-            .name()
-            .map(|n| n.to_string())
-            .unwrap_or_else(|_| "?".into())
-    )))
+/// What the model reports.
+pub fn rhs(m: &Core, t: f64, x: &[f64], u: &[f64]) -> marine_core::Result<Vec<f64>> {
+    let mut xdot = vec![0.0; m.n_x()];
+    m.derivative_into(t, x, u, None, &mut xdot)?;
+    Ok(xdot)
 }
 
 /// A state argument of a model with an Euler-angle form (`NE` states) and a quaternion form
@@ -412,72 +242,4 @@ pub fn form_state<const NE: usize, const NQ: usize>(
             shape_text(&shape)
         )))
     }
-}
-
-/// `derivative(x, u)` of a model form, for the model classes' `derivative` method: checks the
-/// shapes and returns `ẋ` as a numpy array.
-///
-/// # Errors
-/// `MarineError` for wrong shapes, non-finite values or a model error.
-#[allow(dead_code)] // for the model files
-pub fn derivative_py<'py>(
-    py: Python<'py>,
-    model: &dyn DynModel,
-    t: f64,
-    x: &Bound<'py, PyAny>,
-    u: &Bound<'py, PyAny>,
-) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let (xs, xd) = array(x, "x")?;
-    if xs != [model.n_x()] {
-        return Err(marine_err(format!(
-            "x must have shape ({},), got {}",
-            model.n_x(),
-            shape_text(&xs)
-        )));
-    }
-    let (us, ud) = array(u, "u")?;
-    if us != [model.n_u()] {
-        return Err(marine_err(format!(
-            "u must have shape ({},), got {}",
-            model.n_u(),
-            shape_text(&us)
-        )));
-    }
-    let dx = model.rhs(t, &xd, &ud).py()?;
-    Ok(PyArray1::from_vec(py, dx))
-}
-
-/// Registers the classes.
-/// `(state_names, input_names)` of the form of `model` with `n_x` states (the Euler-angle
-/// form when `n_x` is `None` or matches no form).
-#[pyfunction]
-#[pyo3(signature = (model, n_x = None))]
-pub fn model_names(
-    model: &Bound<'_, PyAny>,
-    n_x: Option<usize>,
-) -> PyResult<(Vec<&'static str>, Vec<&'static str>)> {
-    let m = crate::linearization::form_of(model, n_x)?;
-    Ok((m.state_names().to_vec(), m.input_names().to_vec()))
-}
-
-pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_function(wrap_pyfunction!(model_names, m)?)?;
-    m.add_class::<Remus100>()?;
-    m.add_class::<Supply>()?;
-    m.add_class::<SupplyPropelled>()?;
-    m.add_class::<Semisub>()?;
-    m.add_class::<Clarke83>()?;
-    m.add_class::<NpsAuv>()?;
-    m.add_class::<Dsrv>()?;
-    m.add_class::<Osv>()?;
-    m.add_class::<Remus100Prestero>()?;
-    m.add_class::<Otter>()?;
-    m.add_class::<Torpedo>()?;
-    m.add_class::<Mariner>()?;
-    m.add_class::<Container>()?;
-    m.add_class::<LinearContainer>()?;
-    m.add_class::<Tanker>()?;
-    m.add_class::<NavalVessel>()?;
-    m.add_class::<Norrbin>()?;
-    Ok(())
 }

@@ -2,67 +2,35 @@
 //!
 //! Only conversions: the physics lives in `marine_core::models::navalvessel`.
 
-use std::sync::Arc;
-
-use marine_core::model::Model;
-use marine_core::models::navalvessel::{self, NavalVessel as CoreNavalVessel};
-use marine_core::nalgebra::{SVector, Vector4};
-use numpy::{PyArray1, PyArray2};
+use marine_core::models::navalvessel::NavalVessel as CoreNavalVessel;
+use marine_core::nalgebra::SVector;
+use numpy::PyArray2;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::convert::{IntoPy, to_py1, to_py2, vector};
+use crate::convert::{IntoPy, to_py2, vector};
 use crate::hydrostatics::environment;
-use crate::models::{DynModel, Simulable, erase_linearizable, unsupported_attitude};
 
 /// The naval vessel (see `marine_dynamics.models.navalvessel`).
-#[pyclass(module = "marine_dynamics._native", name = "NavalVessel", frozen)]
+#[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "NavalVessel", frozen)]
 pub struct NavalVessel {
-    model: CoreNavalVessel<f64>,
-}
-
-impl Simulable for NavalVessel {
-    fn sim_model(&self, attitude: &str) -> PyResult<Arc<dyn DynModel>> {
-        match attitude {
-            "euler" => Ok(erase_linearizable::<_, 8, 4>(
-                self.model.clone(),
-                &navalvessel::STATE_NAMES,
-                &navalvessel::INPUT_NAMES,
-            )),
-            other => Err(unsupported_attitude("NavalVessel", other, &["euler"])),
-        }
-    }
-
-    fn repr_string(&self) -> String {
-        let e = self.model.environment();
-        format!(
-            "NavalVessel(water_density={}, gravity={})",
-            e.water_density, e.gravity
-        )
-    }
+    pub(crate) model: CoreNavalVessel<f64>,
 }
 
 #[pymethods]
 impl NavalVessel {
     #[new]
     #[pyo3(signature = (water_density = None, gravity = None))]
-    fn new(water_density: Option<f64>, gravity: Option<f64>) -> PyResult<Self> {
+    fn new(
+        py: Python<'_>,
+        water_density: Option<f64>,
+        gravity: Option<f64>,
+    ) -> PyResult<pyo3::PyClassInitializer<Self>> {
         let env = environment(water_density, gravity, None)?;
-        Ok(Self {
+        Self {
             model: CoreNavalVessel::new(env).py()?,
-        })
-    }
-
-    /// `x_dot` for `x = [x, y, phi, psi, u, v, p, r]`, `u = [X, Y, K, N]` (N, N m).
-    fn derivative<'py>(
-        &self,
-        py: Python<'py>,
-        x: &Bound<'py, PyAny>,
-        u: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let x: SVector<f64, 8> = vector(x, "x")?;
-        let u: Vector4<f64> = vector(u, "u")?;
-        Ok(to_py1(py, &self.model.derivative(0.0, &x, &u).py()?))
+        }
+        .init(py)
     }
 
     /// `U = sqrt(u^2 + v^2)` (m/s).
@@ -91,26 +59,44 @@ impl NavalVessel {
     fn gravity(&self) -> f64 {
         self.model.environment().gravity
     }
+}
 
-    #[getter]
-    fn state_names(&self) -> Vec<&'static str> {
-        navalvessel::STATE_NAMES.to_vec()
+impl crate::models::Row for NavalVessel {
+    fn repr_string(&self) -> String {
+        let e = self.model.environment();
+        format!(
+            "NavalVessel(water_density={}, gravity={})",
+            e.water_density, e.gravity
+        )
     }
 
-    #[getter]
-    fn input_names(&self) -> Vec<&'static str> {
-        navalvessel::INPUT_NAMES.to_vec()
+    fn args<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
+        let e = self.model.environment();
+        let args = (e.water_density, e.gravity).into_pyobject(py)?;
+        Ok((args, None))
     }
+}
 
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
-        let e = slf.get().model.environment();
-        let args = (e.water_density, e.gravity).into_pyobject(slf.py())?;
-        Ok((slf.get_type().into_any(), args))
-    }
+impl NavalVessel {
+    /// The stub of this class's own members in `_native.pyi` (see `python/tools/gen_stubs.py`).
+    pub const STUB: &str = r#"
+    """The naval vessel (see ``marine_dynamics.models.navalvessel``); pickles."""
 
-    fn __repr__(&self) -> String {
-        self.repr_string()
-    }
+    def __new__(
+        cls, water_density: float | None = None, gravity: float | None = None
+    ) -> NavalVessel: ...
+    def speed(self, x: ArrayLike) -> float:
+        """``U = sqrt(u^2 + v^2)`` (m/s)."""
+    def mass_matrix(self) -> _F:
+        """The 4x4 mass matrix, order ``[u, v, p, r]``."""
+    @property
+    def mass(self) -> float: ...
+    @property
+    def water_density(self) -> float: ...
+    @property
+    def gravity(self) -> float: ...
+"#;
 }

@@ -2,27 +2,22 @@
 //!
 //! Only conversions: the physics lives in `marine_core::models::norrbin`.
 
-use std::sync::Arc;
-
-use marine_core::model::Model;
-use marine_core::models::norrbin::{self, Norrbin as CoreNorrbin};
+use marine_core::models::norrbin::Norrbin as CoreNorrbin;
 use marine_core::models::rudder::RudderServo;
-use marine_core::nalgebra::{SVector, Vector1};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::convert::{IntoPy, array, marine_err, scalar, shape_text, to_py1, vector};
-use crate::models::{DynModel, Simulable, erase_linearizable, unsupported_attitude};
+use crate::convert::{IntoPy, array, marine_err, scalar, shape_text};
 
 /// Norrbin's nonlinear heading model (see `marine_dynamics.models.frigate`, `zeefakkel`).
-#[pyclass(module = "marine_dynamics._native", name = "Norrbin", frozen)]
+#[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "Norrbin", frozen)]
 pub struct Norrbin {
-    model: CoreNorrbin<f64>,
+    pub(crate) model: CoreNorrbin<f64>,
 }
 
 impl Norrbin {
-    fn args(&self) -> (f64, f64, f64, f64, f64, f64, f64, f64) {
+    fn ctor_args(&self) -> (f64, f64, f64, f64, f64, f64, f64, f64) {
         let m = &self.model;
         let (n1, n3) = m.norrbin_coefficients();
         let r = m.rudder();
@@ -39,42 +34,13 @@ impl Norrbin {
     }
 }
 
-impl Simulable for Norrbin {
-    fn sim_model(&self, attitude: &str) -> PyResult<Arc<dyn DynModel>> {
-        match attitude {
-            "euler" => Ok(erase_linearizable::<_, 5, 1>(
-                self.model.clone(),
-                &norrbin::STATE_NAMES,
-                &norrbin::INPUT_NAMES,
-            )),
-            "maneuvering" => Ok(erase_linearizable::<_, 7, 1>(
-                self.model.clone(),
-                &norrbin::MANEUVERING_STATE_NAMES,
-                &norrbin::INPUT_NAMES,
-            )),
-            other => Err(unsupported_attitude(
-                "Norrbin",
-                other,
-                &["euler", "maneuvering"],
-            )),
-        }
-    }
-
-    fn repr_string(&self) -> String {
-        let (k, t, n1, n3, u, da, dr, td) = self.args();
-        format!(
-            "Norrbin(k={k}, t={t}, n1={n1}, n3={n3}, speed={u}, max_rudder_angle={da}, \
-             max_rudder_rate={dr}, rudder_time_constant={td})"
-        )
-    }
-}
-
 #[pymethods]
 impl Norrbin {
     #[new]
     #[pyo3(signature = (k, t, n1, n3, speed, max_rudder_angle, max_rudder_rate, rudder_time_constant = 1.0))]
     #[allow(clippy::too_many_arguments)]
     fn new(
+        py: Python<'_>,
         k: f64,
         t: f64,
         n1: f64,
@@ -83,43 +49,40 @@ impl Norrbin {
         max_rudder_angle: f64,
         max_rudder_rate: f64,
         rudder_time_constant: f64,
-    ) -> PyResult<Self> {
+    ) -> PyResult<pyo3::PyClassInitializer<Self>> {
         let rudder = RudderServo {
             max_angle: scalar(max_rudder_angle, "max_rudder_angle")?,
             max_rate: scalar(max_rudder_rate, "max_rudder_rate")?,
             time_constant: scalar(rudder_time_constant, "rudder_time_constant")?,
         };
-        Ok(Self {
+        Self {
             model: CoreNorrbin::new(k, t, n1, n3, speed, rudder).py()?,
-        })
+        }
+        .init(py)
     }
 
     /// The frigate of van Amerongen (1982) at `speed` (m/s, 5-12).
     #[staticmethod]
-    fn frigate(speed: f64) -> PyResult<Self> {
-        Ok(Self {
-            model: CoreNorrbin::frigate(speed).py()?,
-        })
+    fn frigate(py: Python<'_>, speed: f64) -> PyResult<Py<Self>> {
+        Py::new(
+            py,
+            Self {
+                model: CoreNorrbin::frigate(speed).py()?,
+            }
+            .init(py)?,
+        )
     }
 
     /// The Zeefakkel of van Amerongen (1982) at `speed` (m/s, 1-7).
     #[staticmethod]
-    fn zeefakkel(speed: f64) -> PyResult<Self> {
-        Ok(Self {
-            model: CoreNorrbin::zeefakkel(speed).py()?,
-        })
-    }
-
-    /// `x_dot` for `x = [x, y, psi, r, delta]`, `u = [delta_c]`.
-    fn derivative<'py>(
-        &self,
-        py: Python<'py>,
-        x: &Bound<'py, PyAny>,
-        u: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let x: SVector<f64, 5> = vector(x, "x")?;
-        let u: Vector1<f64> = vector(u, "u")?;
-        Ok(to_py1(py, &self.model.derivative(0.0, &x, &u).py()?))
+    fn zeefakkel(py: Python<'_>, speed: f64) -> PyResult<Py<Self>> {
+        Py::new(
+            py,
+            Self {
+                model: CoreNorrbin::zeefakkel(speed).py()?,
+            }
+            .init(py)?,
+        )
     }
 
     /// `r_dot = (K delta + d_r - n3 r^3 - n1 r) / T` (rad/s^2).
@@ -176,22 +139,6 @@ impl Norrbin {
         self.model.rudder().time_constant
     }
 
-    #[getter]
-    fn state_names(&self) -> Vec<&'static str> {
-        norrbin::STATE_NAMES.to_vec()
-    }
-
-    #[getter]
-    fn input_names(&self) -> Vec<&'static str> {
-        norrbin::INPUT_NAMES.to_vec()
-    }
-
-    /// The state names of the maneuvering form `[x, y, psi, u, v, r, delta]`.
-    #[getter]
-    fn maneuvering_state_names(&self) -> Vec<&'static str> {
-        norrbin::MANEUVERING_STATE_NAMES.to_vec()
-    }
-
     /// The maneuvering-form state of `x`: `[x, y, psi, r, delta]` becomes
     /// `[x, y, psi, U, 0, r, delta]`; a 7-state `x` is returned as it is.
     fn maneuvering_state<'py>(
@@ -226,15 +173,65 @@ impl Norrbin {
             ))),
         }
     }
+}
 
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
-        let args = slf.get().args().into_pyobject(slf.py())?;
-        Ok((slf.get_type().into_any(), args))
+impl crate::models::Row for Norrbin {
+    fn repr_string(&self) -> String {
+        let (k, t, n1, n3, u, da, dr, td) = self.ctor_args();
+        format!(
+            "Norrbin(k={k}, t={t}, n1={n1}, n3={n3}, speed={u}, max_rudder_angle={da}, \
+             max_rudder_rate={dr}, rudder_time_constant={td})"
+        )
     }
 
-    fn __repr__(&self) -> String {
-        self.repr_string()
+    fn args<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
+        let args = self.ctor_args().into_pyobject(py)?;
+        Ok((args, None))
     }
+}
+
+impl Norrbin {
+    /// The stub of this class's own members in `_native.pyi` (see `python/tools/gen_stubs.py`).
+    pub const STUB: &str = r#"
+    """Norrbin's heading model (see ``marine_dynamics.models.frigate``, ``zeefakkel``)."""
+
+    def __new__(
+        cls,
+        k: float,
+        t: float,
+        n1: float,
+        n3: float,
+        speed: float,
+        max_rudder_angle: float,
+        max_rudder_rate: float,
+        rudder_time_constant: float = 1.0,
+    ) -> Norrbin: ...
+    @staticmethod
+    def frigate(speed: float) -> Norrbin: ...
+    @staticmethod
+    def zeefakkel(speed: float) -> Norrbin: ...
+    def acceleration(self, r: float, delta: float, d_r: float = 0.0) -> float:
+        """``r_dot = (K delta + d_r - n3 r^3 - n1 r) / T`` (rad/s^2)."""
+    def rudder_rate(self, delta: float, delta_c: float) -> float:
+        """``delta_dot`` (rad/s) of the rudder servo."""
+    @property
+    def speed(self) -> float: ...
+    @property
+    def gain(self) -> float: ...
+    @property
+    def time_constant(self) -> float: ...
+    @property
+    def norrbin_coefficients(self) -> tuple[float, float]: ...
+    @property
+    def max_rudder_angle(self) -> float: ...
+    @property
+    def max_rudder_rate(self) -> float: ...
+    @property
+    def rudder_time_constant(self) -> float: ...
+    def maneuvering_state(self, x: ArrayLike) -> _F:
+        """``[x, y, psi, r, delta]`` -> ``[x, y, psi, U, 0, r, delta]`` (7 states unchanged)."""
+"#;
 }

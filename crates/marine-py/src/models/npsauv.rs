@@ -3,10 +3,7 @@
 //! Only conversions: the physics lives in `marine_core::models::npsauv`. The environment is
 //! given as optional keyword arguments (`None` takes the core's default) plus the current.
 
-use std::sync::Arc;
-
-use marine_core::model::Model;
-use marine_core::models::npsauv::{self, NpsAuv as CoreNpsAuv};
+use marine_core::models::npsauv::NpsAuv as CoreNpsAuv;
 use marine_core::nalgebra::SVector;
 use marine_core::{Current, Environment};
 use numpy::{PyArray1, PyArray2};
@@ -15,51 +12,17 @@ use pyo3::types::PyTuple;
 
 use crate::convert::{IntoPy, marine_err, scalar, to_py1, to_py2, vector};
 use crate::hydrostatics::environment;
-use crate::models::{
-    DynModel, FormState, Simulable, erase_linearizable, form_state, unsupported_attitude,
-};
+use crate::models::{FormState, form_state};
 
 /// The NPS AUV II (see `marine_dynamics.models.npsauv`).
-#[pyclass(module = "marine_dynamics._native", name = "NpsAuv", frozen)]
+#[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "NpsAuv", frozen)]
 pub struct NpsAuv {
-    model: CoreNpsAuv<f64>,
+    pub(crate) model: CoreNpsAuv<f64>,
 }
 
 impl NpsAuv {
     fn env(&self) -> &Environment<f64> {
         self.model.environment()
-    }
-}
-
-impl Simulable for NpsAuv {
-    fn sim_model(&self, attitude: &str) -> PyResult<Arc<dyn DynModel>> {
-        let m = self.model.clone();
-        match attitude {
-            "euler" => Ok(erase_linearizable::<_, 17, 5>(
-                m,
-                &npsauv::STATE_NAMES_EULER,
-                &npsauv::INPUT_NAMES,
-            )),
-            "quaternion" => Ok(erase_linearizable::<_, 18, 5>(
-                m,
-                &npsauv::STATE_NAMES_QUATERNION,
-                &npsauv::INPUT_NAMES,
-            )),
-            other => Err(unsupported_attitude(
-                "NpsAuv",
-                other,
-                &["euler", "quaternion"],
-            )),
-        }
-    }
-
-    fn repr_string(&self) -> String {
-        let e = self.env();
-        format!(
-            "NpsAuv(water_density={}, gravity={}, current_speed={}, current_direction={}, \
-             current_vertical={})",
-            e.water_density, e.gravity, e.current.speed, e.current.direction, e.current.vertical
-        )
     }
 }
 
@@ -81,12 +44,13 @@ impl NpsAuv {
         current_vertical = 0.0
     ))]
     fn new(
+        py: Python<'_>,
         water_density: Option<f64>,
         gravity: Option<f64>,
         current_speed: f64,
         current_direction: f64,
         current_vertical: f64,
-    ) -> PyResult<Self> {
+    ) -> PyResult<pyo3::PyClassInitializer<Self>> {
         let mut env = environment(water_density, gravity, None)?;
         env.current = Current {
             speed: scalar(current_speed, "current_speed")?,
@@ -98,30 +62,10 @@ impl NpsAuv {
                 "current_speed must be >= 0, got {current_speed}"
             )));
         }
-        Ok(Self {
+        Self {
             model: CoreNpsAuv::new(env).py()?,
-        })
-    }
-
-    /// `x_dot = f(x, u)` for 17 (Euler) or 18 (quaternion) states.
-    fn derivative<'py>(
-        &self,
-        py: Python<'py>,
-        x: &Bound<'py, PyAny>,
-        u: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let x = state(x, "x")?;
-        let u: SVector<f64, 5> = vector(u, "u")?;
-        match x {
-            FormState::Euler(x) => Ok(to_py1(
-                py,
-                &Model::<f64, 17, 5>::derivative(&self.model, 0.0, &x, &u).py()?,
-            )),
-            FormState::Quaternion(x) => Ok(to_py1(
-                py,
-                &Model::<f64, 18, 5>::derivative(&self.model, 0.0, &x, &u).py()?,
-            )),
         }
+        .init(py)
     }
 
     /// The speed `U = |[u, v, w]|` (m/s).
@@ -178,27 +122,23 @@ impl NpsAuv {
         let c = &self.env().current;
         (c.speed, c.direction, c.vertical)
     }
+}
 
-    #[getter]
-    fn state_names(&self) -> Vec<&'static str> {
-        npsauv::STATE_NAMES_EULER.to_vec()
+impl crate::models::Row for NpsAuv {
+    fn repr_string(&self) -> String {
+        let e = self.env();
+        format!(
+            "NpsAuv(water_density={}, gravity={}, current_speed={}, current_direction={}, \
+             current_vertical={})",
+            e.water_density, e.gravity, e.current.speed, e.current.direction, e.current.vertical
+        )
     }
 
-    #[getter]
-    fn quaternion_state_names(&self) -> Vec<&'static str> {
-        npsauv::STATE_NAMES_QUATERNION.to_vec()
-    }
-
-    #[getter]
-    fn input_names(&self) -> Vec<&'static str> {
-        npsauv::INPUT_NAMES.to_vec()
-    }
-
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
-        let py = slf.py();
-        let e = slf.get().env();
+    fn args<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
+        let e = self.env();
         let args = PyTuple::new(
             py,
             [
@@ -209,10 +149,43 @@ impl NpsAuv {
                 e.current.vertical,
             ],
         )?;
-        Ok((slf.get_type().into_any(), args))
+        Ok((args, None))
     }
+}
 
-    fn __repr__(&self) -> String {
-        self.repr_string()
-    }
+impl NpsAuv {
+    /// The stub of this class's own members in `_native.pyi` (see `python/tools/gen_stubs.py`).
+    pub const STUB: &str = r#"
+    """The NPS AUV II (see ``marine_dynamics.models.npsauv``); immutable, pickles."""
+
+    def __new__(
+        cls,
+        water_density: float | None = None,
+        gravity: float | None = None,
+        current_speed: float = 0.0,
+        current_direction: float = 0.0,
+        current_vertical: float = 0.0,
+    ) -> NpsAuv: ...
+    def speed(self, x: ArrayLike) -> float:
+        """``U = |[u, v, w]|`` (m/s)."""
+    def mass_matrix(self) -> _F:
+        """``M = M_RB + M_A``, shape (6, 6)."""
+    def pitch_yaw_input_matrix(self) -> _F:
+        """MSS's ``B_delta``, shape (2, 4)."""
+    def saturate(self, delta: ArrayLike) -> _F:
+        """Actuator values clipped to the limits, shape (5,)."""
+    @property
+    def actuator_limits(self) -> _F:
+        """``[20 deg x 4 (rad), 1500 rpm (rad/s)]``."""
+    @property
+    def actuator_time_constant(self) -> float:
+        """0.1 s."""
+    @property
+    def water_density(self) -> float: ...
+    @property
+    def gravity(self) -> float: ...
+    @property
+    def current(self) -> tuple[float, float, float]:
+        """``(speed, direction, vertical)`` (m/s, rad, m/s)."""
+"#;
 }

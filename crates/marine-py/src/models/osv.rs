@@ -1,9 +1,7 @@
 //! Binding of the offshore supply vessel (`marine_core::models::osv`). Only conversions: every
 //! parameter of `OsvParameters` is an optional keyword argument (`None` keeps MSS's value).
 
-use std::sync::Arc;
-
-use marine_core::models::osv::{self, Osv as CoreOsv, OsvParameters};
+use marine_core::models::osv::{Osv as CoreOsv, OsvParameters};
 use marine_core::nalgebra::SVector;
 use marine_core::{Current, Environment};
 use numpy::{PyArray1, PyArray2};
@@ -12,52 +10,16 @@ use pyo3::types::PyTuple;
 
 use crate::convert::{IntoPy, marine_err, matrix, scalar, to_py1, to_py2, vector};
 use crate::hydrostatics::environment;
-use crate::models::{DynModel, Simulable, erase_linearizable, unsupported_attitude};
 
 /// The offshore supply vessel (see `marine_dynamics.models.osv`).
-#[pyclass(module = "marine_dynamics._native", name = "Osv", frozen)]
+#[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "Osv", frozen)]
 pub struct Osv {
-    model: CoreOsv<f64>,
+    pub(crate) model: CoreOsv<f64>,
 }
 
 impl Osv {
     fn env(&self) -> &Environment<f64> {
         self.model.environment()
-    }
-}
-
-impl Simulable for Osv {
-    fn sim_model(&self, attitude: &str) -> PyResult<Arc<dyn DynModel>> {
-        match attitude {
-            "euler" => Ok(erase_linearizable::<_, 12, 6>(
-                self.model.clone(),
-                &osv::STATE_NAMES,
-                &osv::INPUT_NAMES,
-            )),
-            "quaternion" => Ok(erase_linearizable::<_, 13, 6>(
-                self.model.clone(),
-                &osv::STATE_NAMES_QUATERNION,
-                &osv::INPUT_NAMES,
-            )),
-            other => Err(unsupported_attitude("Osv", other, &["euler", "quaternion"])),
-        }
-    }
-
-    fn repr_string(&self) -> String {
-        let e = self.env();
-        let p = self.model.parameters();
-        format!(
-            "Osv(length={}, beam={}, draft={}, block_coefficient={}, water_density={}, \
-             gravity={}, current_speed={}, current_direction={})",
-            p.length,
-            p.beam,
-            p.draft,
-            p.block_coefficient,
-            e.water_density,
-            e.gravity,
-            e.current.speed,
-            e.current.direction
-        )
     }
 }
 
@@ -108,6 +70,7 @@ impl Osv {
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
+        py: Python<'_>,
         water_density: Option<f64>,
         gravity: Option<f64>,
         current_speed: f64,
@@ -129,7 +92,7 @@ impl Osv {
         max_shaft_speed: Option<&Bound<'_, PyAny>>,
         thruster_x: Option<&Bound<'_, PyAny>>,
         thruster_y: Option<&Bound<'_, PyAny>>,
-    ) -> PyResult<Self> {
+    ) -> PyResult<pyo3::PyClassInitializer<Self>> {
         let mut env = environment(water_density, gravity, None)?;
         env.current = Current {
             speed: scalar(current_speed, "current_speed")?,
@@ -175,21 +138,10 @@ impl Osv {
             thruster_x: opt_vec(thruster_x, "thruster_x", d.thruster_x)?,
             thruster_y: opt_vec(thruster_y, "thruster_y", d.thruster_y)?,
         };
-        Ok(Self {
+        Self {
             model: CoreOsv::new(p, env).py()?,
-        })
-    }
-
-    /// `x_dot = f(x, u)`, 12 states `[eta; nu]`, `u = [n1, n2, n3, n4, alpha1, alpha2]`.
-    fn derivative<'py>(
-        &self,
-        py: Python<'py>,
-        x: &Bound<'py, PyAny>,
-        u: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let (shape, _) = crate::convert::array(x, "x")?;
-        let form = if shape == [13] { "quaternion" } else { "euler" };
-        crate::models::derivative_py(py, &*self.sim_model(form)?, 0.0, x, u)
+        }
+        .init(py)
     }
 
     /// `U = sqrt(u^2 + v^2)` (m/s).
@@ -255,24 +207,32 @@ impl Osv {
         let c = &self.env().current;
         (c.speed, c.direction, c.vertical)
     }
+}
 
-    #[getter]
-    fn state_names(&self) -> Vec<&'static str> {
-        osv::STATE_NAMES.to_vec()
+impl crate::models::Row for Osv {
+    fn repr_string(&self) -> String {
+        let e = self.env();
+        let p = self.model.parameters();
+        format!(
+            "Osv(length={}, beam={}, draft={}, block_coefficient={}, water_density={}, \
+             gravity={}, current_speed={}, current_direction={})",
+            p.length,
+            p.beam,
+            p.draft,
+            p.block_coefficient,
+            e.water_density,
+            e.gravity,
+            e.current.speed,
+            e.current.direction
+        )
     }
 
-    #[getter]
-    fn input_names(&self) -> Vec<&'static str> {
-        osv::INPUT_NAMES.to_vec()
-    }
-
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>, Bound<'py, PyAny>)> {
-        let py = slf.py();
-        let this = slf.get();
-        let e = this.env();
-        let p = this.model.parameters();
+    fn args<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
+        let e = self.env();
+        let p = self.model.parameters();
         let args = PyTuple::new(
             py,
             [
@@ -304,14 +264,63 @@ impl Osv {
         kwargs.set_item("max_shaft_speed", p.max_shaft_speed.as_slice().to_vec())?;
         kwargs.set_item("thruster_x", p.thruster_x.as_slice().to_vec())?;
         kwargs.set_item("thruster_y", p.thruster_y.as_slice().to_vec())?;
-        let partial = py
-            .import("functools")?
-            .getattr("partial")?
-            .call((slf.get_type(),), Some(&kwargs))?;
-        Ok((partial, args, py.None().into_bound(py)))
+        Ok((args, Some(kwargs)))
     }
+}
 
-    fn __repr__(&self) -> String {
-        self.repr_string()
-    }
+impl Osv {
+    /// The stub of this class's own members in `_native.pyi` (see `python/tools/gen_stubs.py`).
+    pub const STUB: &str = r#"
+    """The offshore supply vessel (see ``marine_dynamics.models.osv``); immutable, pickles."""
+
+    def __new__(
+        cls,
+        water_density: float | None = None,
+        gravity: float | None = None,
+        current_speed: float = 0.0,
+        current_direction: float = 0.0,
+        current_vertical: float = 0.0,
+        *,
+        length: float | None = None,
+        beam: float | None = None,
+        draft: float | None = None,
+        block_coefficient: float | None = None,
+        waterplane_coefficient: float | None = None,
+        lcf: float | None = None,
+        max_speed: float | None = None,
+        r_bg: ArrayLike | None = None,
+        radii_of_gyration: ArrayLike | None = None,
+        added_mass: ArrayLike | None = None,
+        time_constants: ArrayLike | None = None,
+        damping_ratios: ArrayLike | None = None,
+        max_thrust: ArrayLike | None = None,
+        max_shaft_speed: ArrayLike | None = None,
+        thruster_x: ArrayLike | None = None,
+        thruster_y: ArrayLike | None = None,
+    ) -> Osv: ...
+    def speed(self, x: ArrayLike) -> float:
+        """``U = sqrt(u^2 + v^2)`` (m/s)."""
+    def thrust(self, u: ArrayLike) -> _F:
+        """``[X, Y, 0, 0, 0, N]`` (N, N m), shape (6,)."""
+    def mass_matrix(self) -> _F:
+        """``M = M_RB + M_A``, shape (6, 6)."""
+    def damping_matrix(self) -> _F:
+        """``D`` with ``D[0, 0] = 0``, shape (6, 6)."""
+    def restoring_matrix(self) -> _F:
+        """``G``, shape (6, 6)."""
+    @property
+    def mass(self) -> float: ...
+    @property
+    def metacentric_heights(self) -> tuple[float, float]:
+        """``(GM_T, GM_L)`` (m)."""
+    @property
+    def thruster_coefficients(self) -> _F:
+        """``K_i = T_max,i / n_max,i^2``, shape (4,)."""
+    @property
+    def water_density(self) -> float: ...
+    @property
+    def gravity(self) -> float: ...
+    @property
+    def current(self) -> tuple[float, float, float]: ...
+"#;
 }

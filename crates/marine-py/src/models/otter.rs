@@ -3,11 +3,8 @@
 //! Only conversions: the physics lives in `marine_core::models::otter`. The environment is given
 //! as optional keyword arguments (`None` takes the core's default) plus the current components.
 
-use std::sync::Arc;
-
-use marine_core::model::Model;
-use marine_core::models::otter::{self, Otter as CoreOtter};
-use marine_core::nalgebra::{Vector2, Vector3};
+use marine_core::models::otter::Otter as CoreOtter;
+use marine_core::nalgebra::Vector3;
 use marine_core::{Current, Environment};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
@@ -15,61 +12,17 @@ use pyo3::types::PyTuple;
 
 use crate::convert::{IntoPy, marine_err, scalar, to_py1, to_py2, vector};
 use crate::hydrostatics::environment;
-use crate::models::{
-    DynModel, FormState, Simulable, erase_linearizable, form_state, unsupported_attitude,
-};
+use crate::models::{FormState, form_state};
 
 /// The Otter USV (see `marine_dynamics.models.otter`).
-#[pyclass(module = "marine_dynamics._native", name = "Otter", frozen)]
+#[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "Otter", frozen)]
 pub struct Otter {
-    model: CoreOtter<f64>,
+    pub(crate) model: CoreOtter<f64>,
 }
 
 impl Otter {
     fn env(&self) -> &Environment<f64> {
         self.model.environment()
-    }
-}
-
-impl Simulable for Otter {
-    fn sim_model(&self, attitude: &str) -> PyResult<Arc<dyn DynModel>> {
-        let m = self.model.clone();
-        match attitude {
-            "euler" => Ok(erase_linearizable::<_, 14, 2>(
-                m,
-                &otter::STATE_NAMES_EULER,
-                &otter::INPUT_NAMES,
-            )),
-            "quaternion" => Ok(erase_linearizable::<_, 15, 2>(
-                m,
-                &otter::STATE_NAMES_QUATERNION,
-                &otter::INPUT_NAMES,
-            )),
-            other => Err(unsupported_attitude(
-                "Otter",
-                other,
-                &["euler", "quaternion"],
-            )),
-        }
-    }
-
-    fn repr_string(&self) -> String {
-        let e = self.env();
-        let (mp, rp) = self.model.payload();
-        format!(
-            "Otter(payload_mass={mp}, payload_position=[{}, {}, {}], water_density={}, \
-             gravity={}, current_speed={}, current_direction={}, current_vertical={}, \
-             propeller_time_constant={})",
-            rp.x,
-            rp.y,
-            rp.z,
-            e.water_density,
-            e.gravity,
-            e.current.speed,
-            e.current.direction,
-            e.current.vertical,
-            self.model.propeller_lag().time_constant()
-        )
     }
 }
 
@@ -95,6 +48,7 @@ impl Otter {
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
+        py: Python<'_>,
         payload_mass: f64,
         payload_position: Option<&Bound<'_, PyAny>>,
         water_density: Option<f64>,
@@ -103,7 +57,7 @@ impl Otter {
         current_direction: f64,
         current_vertical: f64,
         propeller_time_constant: f64,
-    ) -> PyResult<Self> {
+    ) -> PyResult<pyo3::PyClassInitializer<Self>> {
         let mut env = environment(water_density, gravity, None)?;
         if current_speed < 0.0 {
             return Err(marine_err(format!(
@@ -123,28 +77,7 @@ impl Otter {
             .py()?
             .with_propeller_time_constant(propeller_time_constant)
             .py()?;
-        Ok(Self { model })
-    }
-
-    /// `x_dot = f(x, u)` for 14 (Euler) or 15 (quaternion) states, `u = [n1_cmd, n2_cmd]`.
-    fn derivative<'py>(
-        &self,
-        py: Python<'py>,
-        x: &Bound<'py, PyAny>,
-        u: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let x = state(x, "x")?;
-        let u: Vector2<f64> = vector(u, "u")?;
-        match x {
-            FormState::Euler(x) => Ok(to_py1(
-                py,
-                &Model::<f64, 14, 2>::derivative(&self.model, 0.0, &x, &u).py()?,
-            )),
-            FormState::Quaternion(x) => Ok(to_py1(
-                py,
-                &Model::<f64, 15, 2>::derivative(&self.model, 0.0, &x, &u).py()?,
-            )),
-        }
+        Self { model }.init(py)
     }
 
     /// The speed `U = |[u, v, w]|` (m/s) of a 14- or 15-state `x`.
@@ -213,27 +146,33 @@ impl Otter {
         let c = &self.env().current;
         (c.speed, c.direction, c.vertical)
     }
+}
 
-    #[getter]
-    fn state_names(&self) -> Vec<&'static str> {
-        otter::STATE_NAMES_EULER.to_vec()
+impl crate::models::Row for Otter {
+    fn repr_string(&self) -> String {
+        let e = self.env();
+        let (mp, rp) = self.model.payload();
+        format!(
+            "Otter(payload_mass={mp}, payload_position=[{}, {}, {}], water_density={}, \
+             gravity={}, current_speed={}, current_direction={}, current_vertical={}, \
+             propeller_time_constant={})",
+            rp.x,
+            rp.y,
+            rp.z,
+            e.water_density,
+            e.gravity,
+            e.current.speed,
+            e.current.direction,
+            e.current.vertical,
+            self.model.propeller_lag().time_constant()
+        )
     }
 
-    #[getter]
-    fn quaternion_state_names(&self) -> Vec<&'static str> {
-        otter::STATE_NAMES_QUATERNION.to_vec()
-    }
-
-    #[getter]
-    fn input_names(&self) -> Vec<&'static str> {
-        otter::INPUT_NAMES.to_vec()
-    }
-
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
-        let py = slf.py();
-        let s = slf.get();
+    fn args<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
+        let s = self;
         let e = s.env();
         let (mp, rp) = s.model.payload();
         let args = (
@@ -247,10 +186,52 @@ impl Otter {
             s.model.propeller_lag().time_constant(),
         )
             .into_pyobject(py)?;
-        Ok((slf.get_type().into_any(), args))
+        Ok((args, None))
     }
+}
 
-    fn __repr__(&self) -> String {
-        self.repr_string()
-    }
+impl Otter {
+    /// The stub of this class's own members in `_native.pyi` (see `python/tools/gen_stubs.py`).
+    pub const STUB: &str = r#"
+    """The Otter USV (see ``marine_dynamics.models.otter``); immutable, pickles."""
+
+    def __new__(
+        cls,
+        payload_mass: float = 25.0,
+        payload_position: ArrayLike | None = None,
+        water_density: float | None = None,
+        gravity: float | None = None,
+        current_speed: float = 0.0,
+        current_direction: float = 0.0,
+        current_vertical: float = 0.0,
+        propeller_time_constant: float = 0.1,
+    ) -> Otter: ...
+    def speed(self, x: ArrayLike) -> float:
+        """``U = |[u, v, w]|`` (m/s) of a 14- or 15-state ``x``."""
+    def mass_matrix(self) -> _F:
+        """``M = M_RB + M_A``, shape (6, 6)."""
+    def restoring_matrix(self) -> _F:
+        """The linear restoring matrix ``G``, shape (6, 6)."""
+    def input_matrix(self) -> _F:
+        """MSS's ``B_prop``, shape (2, 2)."""
+    @property
+    def propeller_limits(self) -> tuple[float, float]:
+        """``(n_min, n_max)`` (rad/s)."""
+    @property
+    def propeller_time_constant(self) -> float: ...
+    @property
+    def payload_mass(self) -> float: ...
+    @property
+    def payload_position(self) -> _F: ...
+    @property
+    def draft(self) -> float:
+        """Draft ``T`` (m)."""
+    @property
+    def water_density(self) -> float: ...
+    @property
+    def gravity(self) -> float: ...
+    @property
+    def current(self) -> tuple[float, float, float]:
+        """``(speed, direction, vertical)`` (m/s, rad, m/s)."""
+"#;
 }

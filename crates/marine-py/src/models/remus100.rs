@@ -4,8 +4,7 @@
 //! given as optional keyword arguments named after the fields of `marine_core::Environment`
 //! (`None` takes the core's default) plus the three current components.
 
-use marine_core::model::Model;
-use marine_core::models::remus100::{self, Remus100 as CoreRemus100};
+use marine_core::models::remus100::Remus100 as CoreRemus100;
 use marine_core::nalgebra::Vector3;
 use marine_core::{Current, Environment};
 use numpy::{PyArray1, PyArray2};
@@ -14,15 +13,12 @@ use pyo3::types::PyTuple;
 
 use crate::convert::{IntoPy, marine_err, scalar, to_py1, to_py2, vector};
 use crate::hydrostatics::environment;
-use crate::models::{
-    DynModel, FormState, Simulable, erase_linearizable, form_state, unsupported_attitude,
-};
-use std::sync::Arc;
+use crate::models::{FormState, form_state};
 
 /// The REMUS 100 AUV (see `marine_dynamics.models.remus100`).
-#[pyclass(module = "marine_dynamics._native", name = "Remus100", frozen)]
+#[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "Remus100", frozen)]
 pub struct Remus100 {
-    model: CoreRemus100<f64>,
+    pub(crate) model: CoreRemus100<f64>,
 }
 
 impl Remus100 {
@@ -51,33 +47,6 @@ impl Remus100 {
     }
 }
 
-impl Simulable for Remus100 {
-    fn sim_model(&self, attitude: &str) -> PyResult<Arc<dyn DynModel>> {
-        let m = self.model.clone();
-        match attitude {
-            "euler" => Ok(erase_linearizable::<_, 12, 3>(
-                m,
-                &remus100::STATE_NAMES_EULER,
-                &remus100::INPUT_NAMES,
-            )),
-            "quaternion" => Ok(erase_linearizable::<_, 13, 3>(
-                m,
-                &remus100::STATE_NAMES_QUATERNION,
-                &remus100::INPUT_NAMES,
-            )),
-            other => Err(unsupported_attitude(
-                "Remus100",
-                other,
-                &["euler", "quaternion"],
-            )),
-        }
-    }
-
-    fn repr_string(&self) -> String {
-        Remus100::repr_string(self)
-    }
-}
-
 /// A state argument of shape (12,) or (13,).
 type State = FormState<12, 13>;
 
@@ -97,13 +66,14 @@ impl Remus100 {
         current_vertical = 0.0
     ))]
     fn new(
+        py: Python<'_>,
         water_density: Option<f64>,
         gravity: Option<f64>,
         kinematic_viscosity: Option<f64>,
         current_speed: f64,
         current_direction: f64,
         current_vertical: f64,
-    ) -> PyResult<Self> {
+    ) -> PyResult<pyo3::PyClassInitializer<Self>> {
         let mut env = environment(water_density, gravity, kinematic_viscosity)?;
         env.current = Current {
             speed: scalar(current_speed, "current_speed")?,
@@ -116,28 +86,7 @@ impl Remus100 {
             )));
         }
         let model = CoreRemus100::new(env).py()?;
-        Ok(Self { model })
-    }
-
-    /// `x_dot = f(x, u)` for 12 (Euler) or 13 (quaternion) states, `u = [delta_r, delta_s, n]`.
-    fn derivative<'py>(
-        &self,
-        py: Python<'py>,
-        x: &Bound<'py, PyAny>,
-        u: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let x = state(x, "x")?;
-        let u: Vector3<f64> = vector(u, "u")?;
-        match x {
-            FormState::Euler(x) => Ok(to_py1(
-                py,
-                &Model::<f64, 12, 3>::derivative(&self.model, 0.0, &x, &u).py()?,
-            )),
-            FormState::Quaternion(x) => Ok(to_py1(
-                py,
-                &Model::<f64, 13, 3>::derivative(&self.model, 0.0, &x, &u).py()?,
-            )),
-        }
+        Self { model }.init(py)
     }
 
     /// The speed `U = |[u, v, w]|` (m/s) of a 12- or 13-state `x`.
@@ -196,27 +145,18 @@ impl Remus100 {
         let c = &self.env().current;
         (c.speed, c.direction, c.vertical)
     }
+}
 
-    #[getter]
-    fn state_names(&self) -> Vec<&'static str> {
-        remus100::STATE_NAMES_EULER.to_vec()
+impl crate::models::Row for Remus100 {
+    fn repr_string(&self) -> String {
+        Remus100::repr_string(self)
     }
 
-    #[getter]
-    fn quaternion_state_names(&self) -> Vec<&'static str> {
-        remus100::STATE_NAMES_QUATERNION.to_vec()
-    }
-
-    #[getter]
-    fn input_names(&self) -> Vec<&'static str> {
-        remus100::INPUT_NAMES.to_vec()
-    }
-
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
-        let py = slf.py();
-        let e = slf.get().env();
+    fn args<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
+        let e = self.env();
         let args = PyTuple::new(
             py,
             [
@@ -228,10 +168,44 @@ impl Remus100 {
                 e.current.vertical,
             ],
         )?;
-        Ok((slf.get_type().into_any(), args))
+        Ok((args, None))
     }
+}
 
-    fn __repr__(&self) -> String {
-        self.repr_string()
-    }
+impl Remus100 {
+    /// The stub of this class's own members in `_native.pyi` (see `python/tools/gen_stubs.py`).
+    pub const STUB: &str = r#"
+    """The REMUS 100 AUV (see ``marine_dynamics.models.remus100``); immutable, pickles."""
+
+    def __new__(
+        cls,
+        water_density: float | None = None,
+        gravity: float | None = None,
+        kinematic_viscosity: float | None = None,
+        current_speed: float = 0.0,
+        current_direction: float = 0.0,
+        current_vertical: float = 0.0,
+    ) -> Remus100: ...
+    def speed(self, x: ArrayLike) -> float:
+        """``U = |[u, v, w]|`` (m/s) of a 12- or 13-state ``x``."""
+    def mass_matrix(self) -> _F:
+        """``M = M_RB + M_A``, shape (6, 6)."""
+    def saturate(self, u: ArrayLike) -> _F:
+        """``u`` clipped to the input limits, shape (3,)."""
+    @property
+    def input_limits(self) -> tuple[float, float]:
+        """``(delta_max, n_max)`` (rad, rad/s)."""
+    @property
+    def weight(self) -> float:
+        """``W = B`` (N)."""
+    @property
+    def water_density(self) -> float: ...
+    @property
+    def gravity(self) -> float: ...
+    @property
+    def kinematic_viscosity(self) -> float: ...
+    @property
+    def current(self) -> tuple[float, float, float]:
+        """``(speed, direction, vertical)`` (m/s, rad, m/s)."""
+"#;
 }

@@ -1,23 +1,17 @@
 //! Binding of the REMUS 100 with Prestero's coefficients
 //! (`marine_core::models::remus100_prestero`). Only conversions.
 
-use std::sync::Arc;
-
-use marine_core::model::Model;
 use marine_core::models::remus100_prestero::{
-    self, Coefficients, Remus100Prestero as CoreRemus100Prestero,
+    Coefficients, Remus100Prestero as CoreRemus100Prestero,
 };
-use marine_core::nalgebra::Vector3;
 use marine_core::{Current, Environment};
-use numpy::{PyArray1, PyArray2};
+use numpy::PyArray2;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::convert::{IntoPy, marine_err, scalar, to_py1, to_py2, vector};
+use crate::convert::{IntoPy, marine_err, scalar, to_py2};
 use crate::hydrostatics::environment;
-use crate::models::{
-    DynModel, FormState, Simulable, erase_linearizable, form_state, unsupported_attitude,
-};
+use crate::models::{FormState, form_state};
 
 /// The names of the two coefficient tables of the thesis: Appendix B (adjusted, the default)
 /// and Tables 4.2/4.3 (unadjusted).
@@ -25,9 +19,9 @@ const TABLES: [&str; 2] = ["adjusted", "unadjusted"];
 
 /// The REMUS 100 with Prestero's (2001) coefficients (see
 /// `marine_dynamics.models.remus100_prestero`).
-#[pyclass(module = "marine_dynamics._native", name = "Remus100Prestero", frozen)]
+#[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "Remus100Prestero", frozen)]
 pub struct Remus100Prestero {
-    model: CoreRemus100Prestero<f64>,
+    pub(crate) model: CoreRemus100Prestero<f64>,
 }
 
 impl Remus100Prestero {
@@ -42,42 +36,6 @@ impl Remus100Prestero {
         } else {
             TABLES[0]
         }
-    }
-}
-
-impl Simulable for Remus100Prestero {
-    fn sim_model(&self, attitude: &str) -> PyResult<Arc<dyn DynModel>> {
-        let m = self.model.clone();
-        match attitude {
-            "euler" => Ok(erase_linearizable::<_, 12, 3>(
-                m,
-                &remus100_prestero::STATE_NAMES_EULER,
-                &remus100_prestero::INPUT_NAMES,
-            )),
-            "quaternion" => Ok(erase_linearizable::<_, 13, 3>(
-                m,
-                &remus100_prestero::STATE_NAMES_QUATERNION,
-                &remus100_prestero::INPUT_NAMES,
-            )),
-            other => Err(unsupported_attitude(
-                "Remus100Prestero",
-                other,
-                &["euler", "quaternion"],
-            )),
-        }
-    }
-
-    fn repr_string(&self) -> String {
-        let e = self.env();
-        format!(
-            "Remus100Prestero(gravity={}, current_speed={}, current_direction={}, \
-             current_vertical={}, coefficients='{}')",
-            e.gravity,
-            e.current.speed,
-            e.current.direction,
-            e.current.vertical,
-            self.table()
-        )
     }
 }
 
@@ -99,12 +57,13 @@ impl Remus100Prestero {
         coefficients = "adjusted"
     ))]
     fn new(
+        py: Python<'_>,
         gravity: Option<f64>,
         current_speed: f64,
         current_direction: f64,
         current_vertical: f64,
         coefficients: &str,
-    ) -> PyResult<Self> {
+    ) -> PyResult<pyo3::PyClassInitializer<Self>> {
         let mut env = environment(None, gravity, None)?;
         env.current = Current {
             speed: scalar(current_speed, "current_speed")?,
@@ -125,31 +84,10 @@ impl Remus100Prestero {
                 )));
             }
         };
-        Ok(Self {
+        Self {
             model: CoreRemus100Prestero::with_coefficients(coeff, env).py()?,
-        })
-    }
-
-    /// `x_dot = f(x, u)` for 12 (Euler) or 13 (quaternion) states,
-    /// `u = [delta_r, delta_s, thrust]`.
-    fn derivative<'py>(
-        &self,
-        py: Python<'py>,
-        x: &Bound<'py, PyAny>,
-        u: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let x = state(x, "x")?;
-        let u: Vector3<f64> = vector(u, "u")?;
-        match x {
-            FormState::Euler(x) => Ok(to_py1(
-                py,
-                &Model::<f64, 12, 3>::derivative(&self.model, 0.0, &x, &u).py()?,
-            )),
-            FormState::Quaternion(x) => Ok(to_py1(
-                py,
-                &Model::<f64, 13, 3>::derivative(&self.model, 0.0, &x, &u).py()?,
-            )),
         }
+        .init(py)
     }
 
     /// The speed `U = |[u, v, w]|` (m/s).
@@ -186,27 +124,27 @@ impl Remus100Prestero {
         let c = &self.env().current;
         (c.speed, c.direction, c.vertical)
     }
+}
 
-    #[getter]
-    fn state_names(&self) -> Vec<&'static str> {
-        remus100_prestero::STATE_NAMES_EULER.to_vec()
+impl crate::models::Row for Remus100Prestero {
+    fn repr_string(&self) -> String {
+        let e = self.env();
+        format!(
+            "Remus100Prestero(gravity={}, current_speed={}, current_direction={}, \
+             current_vertical={}, coefficients='{}')",
+            e.gravity,
+            e.current.speed,
+            e.current.direction,
+            e.current.vertical,
+            self.table()
+        )
     }
 
-    #[getter]
-    fn quaternion_state_names(&self) -> Vec<&'static str> {
-        remus100_prestero::STATE_NAMES_QUATERNION.to_vec()
-    }
-
-    #[getter]
-    fn input_names(&self) -> Vec<&'static str> {
-        remus100_prestero::INPUT_NAMES.to_vec()
-    }
-
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
-        let py = slf.py();
-        let this = slf.get();
+    fn args<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
+        let this = self;
         let e = this.env();
         let args = (
             e.gravity,
@@ -216,10 +154,32 @@ impl Remus100Prestero {
             this.table(),
         )
             .into_pyobject(py)?;
-        Ok((slf.get_type().into_any(), args))
+        Ok((args, None))
     }
+}
 
-    fn __repr__(&self) -> String {
-        self.repr_string()
-    }
+impl Remus100Prestero {
+    /// The stub of this class's own members in `_native.pyi` (see `python/tools/gen_stubs.py`).
+    pub const STUB: &str = r#"
+    """REMUS 100 with Prestero's coefficients (``marine_dynamics.models.remus100_prestero``)."""
+
+    def __new__(
+        cls,
+        gravity: float | None = None,
+        current_speed: float = 0.0,
+        current_direction: float = 0.0,
+        current_vertical: float = 0.0,
+        coefficients: str = "adjusted",
+    ) -> Remus100Prestero: ...
+    def speed(self, x: ArrayLike) -> float: ...
+    def straight_running_speed(self, thrust: float) -> float:
+        """``sqrt(thrust / -X_uu)`` (m/s)."""
+    def mass_matrix(self) -> _F: ...
+    @property
+    def mass_weight_buoyancy(self) -> tuple[float, float, float]: ...
+    @property
+    def gravity(self) -> float: ...
+    @property
+    def current(self) -> tuple[float, float, float]: ...
+"#;
 }

@@ -2,9 +2,7 @@
 //!
 //! Only conversions: the physics lives in `marine_core::models::semisub`.
 
-use std::sync::Arc;
-
-use marine_core::models::semisub::{self, RigData, Semisub as CoreSemisub};
+use marine_core::models::semisub::{RigData, Semisub as CoreSemisub};
 use marine_core::{Current, Environment};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
@@ -12,42 +10,12 @@ use pyo3::types::PyTuple;
 
 use crate::convert::{IntoPy, marine_err, scalar, to_py1, to_py2};
 use crate::hydrostatics::environment;
-use crate::models::{DynModel, Simulable, erase_linearizable, unsupported_attitude};
 
 /// The semi-submersible (see `marine_dynamics.models.semisub`).
-#[pyclass(module = "marine_dynamics._native", name = "Semisub", frozen)]
+#[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "Semisub", frozen)]
 pub struct Semisub {
-    model: CoreSemisub<f64>,
+    pub(crate) model: CoreSemisub<f64>,
     mss: bool,
-}
-
-impl Simulable for Semisub {
-    fn sim_model(&self, attitude: &str) -> PyResult<Arc<dyn DynModel>> {
-        match attitude {
-            "euler" => Ok(erase_linearizable::<_, 12, 6>(
-                self.model.clone(),
-                &semisub::STATE_NAMES,
-                &semisub::INPUT_NAMES,
-            )),
-            "quaternion" => Ok(erase_linearizable::<_, 13, 6>(
-                self.model.clone(),
-                &semisub::STATE_NAMES_QUATERNION,
-                &semisub::INPUT_NAMES,
-            )),
-            other => Err(unsupported_attitude(
-                "Semisub",
-                other,
-                &["euler", "quaternion"],
-            )),
-        }
-    }
-
-    fn repr_string(&self) -> String {
-        format!(
-            "Semisub(mss_rig={})",
-            if self.mss { "True" } else { "False" }
-        )
-    }
 }
 
 #[pymethods]
@@ -58,12 +26,13 @@ impl Semisub {
         current_direction = 0.0
     ))]
     fn new(
+        py: Python<'_>,
         mss_rig: bool,
         water_density: Option<f64>,
         gravity: Option<f64>,
         current_speed: f64,
         current_direction: f64,
-    ) -> PyResult<Self> {
+    ) -> PyResult<pyo3::PyClassInitializer<Self>> {
         if current_speed < 0.0 {
             return Err(marine_err(format!(
                 "current_speed must be >= 0, got {current_speed}"
@@ -80,22 +49,11 @@ impl Semisub {
         } else {
             CoreSemisub::new(&RigData::mss_default(), env).py()?
         };
-        Ok(Self {
+        Self {
             model,
             mss: mss_rig,
-        })
-    }
-
-    /// `x_dot` for `x = [eta; nu]` (12; 13 with a quaternion), `u = tau` (6).
-    fn derivative<'py>(
-        &self,
-        py: Python<'py>,
-        x: &Bound<'py, PyAny>,
-        u: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let (shape, _) = crate::convert::array(x, "x")?;
-        let form = if shape == [13] { "quaternion" } else { "euler" };
-        crate::models::derivative_py(py, &*self.sim_model(form)?, 0.0, x, u)
+        }
+        .init(py)
     }
 
     /// `M = M_RB + M_A`, shape (6, 6).
@@ -154,21 +112,21 @@ impl Semisub {
     fn displaced_volume(&self) -> f64 {
         self.model.displaced_volume()
     }
+}
 
-    #[getter]
-    fn state_names(&self) -> Vec<&'static str> {
-        semisub::STATE_NAMES.to_vec()
+impl crate::models::Row for Semisub {
+    fn repr_string(&self) -> String {
+        format!(
+            "Semisub(mss_rig={})",
+            if self.mss { "True" } else { "False" }
+        )
     }
 
-    #[getter]
-    fn input_names(&self) -> Vec<&'static str> {
-        semisub::INPUT_NAMES.to_vec()
-    }
-
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
-        let s = slf.get();
+    fn args<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
+        let s = self;
         let e = s.model.environment();
         let args = (
             s.mss,
@@ -177,11 +135,43 @@ impl Semisub {
             e.current.speed,
             e.current.direction,
         )
-            .into_pyobject(slf.py())?;
-        Ok((slf.get_type().into_any(), args))
+            .into_pyobject(py)?;
+        Ok((args, None))
     }
+}
 
-    fn __repr__(&self) -> String {
-        self.repr_string()
-    }
+impl Semisub {
+    /// The stub of this class's own members in `_native.pyi` (see `python/tools/gen_stubs.py`).
+    pub const STUB: &str = r#"
+    """The semi-submersible rig (see ``marine_dynamics.models.semisub``); pickles."""
+
+    def __new__(
+        cls,
+        mss_rig: bool = False,
+        water_density: float | None = None,
+        gravity: float | None = None,
+        current_speed: float = 0.0,
+        current_direction: float = 0.0,
+    ) -> Semisub: ...
+    def mass_matrix(self) -> _F:
+        """``M = M_RB + M_A``, shape (6, 6)."""
+    def rigid_body_mass_matrix(self) -> _F:
+        """``M_RB``, shape (6, 6)."""
+    def added_mass_matrix(self) -> _F:
+        """``M_A``, shape (6, 6)."""
+    def damping_matrix(self) -> _F:
+        """``D``, shape (6, 6)."""
+    def restoring_matrix(self) -> _F:
+        """``G``, shape (6, 6)."""
+    def centers(self) -> tuple[_F, _F]:
+        """``(r_cg, r_cb)`` (m), shapes (3,)."""
+    def metacentric_heights(self) -> tuple[float, float]:
+        """``[GM_T, GM_L]`` (m)."""
+    def natural_periods(self) -> tuple[float, float, float]:
+        """MSS's periods ``(T_heave, T_roll, T_pitch)`` (s)."""
+    def coupled_natural_periods(self) -> tuple[float, float, float]:
+        """Undamped coupled periods ``(T_heave, T_roll, T_pitch)`` (s)."""
+    @property
+    def displaced_volume(self) -> float: ...
+"#;
 }

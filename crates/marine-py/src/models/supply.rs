@@ -2,56 +2,33 @@
 //!
 //! Only conversions: the physics lives in `marine_core::models::supply`.
 
-use std::sync::Arc;
-
-use marine_core::model::Model;
-use marine_core::models::supply::{
-    self, Supply as CoreSupply, SupplyPropelled as CoreSupplyPropelled,
-};
-use marine_core::nalgebra::{SVector, Vector3};
+use marine_core::models::supply::{Supply as CoreSupply, SupplyPropelled as CoreSupplyPropelled};
+use marine_core::nalgebra::SVector;
 use marine_core::{Current, Environment};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
 use crate::convert::{IntoPy, marine_err, scalar, to_py1, to_py2, vector};
-use crate::models::{DynModel, Simulable, derivative_py, erase_linearizable, unsupported_attitude};
 
 /// Two numpy matrices.
 type Pair<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>);
 
 /// The supply vessel (see `marine_dynamics.models.supply`).
-#[pyclass(module = "marine_dynamics._native", name = "Supply", frozen)]
+#[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "Supply", frozen)]
 pub struct Supply {
-    model: CoreSupply<f64>,
-}
-
-impl Simulable for Supply {
-    fn sim_model(&self, attitude: &str) -> PyResult<Arc<dyn DynModel>> {
-        match attitude {
-            "euler" => Ok(erase_linearizable::<_, 6, 3>(
-                self.model.clone(),
-                &supply::STATE_NAMES,
-                &supply::INPUT_NAMES,
-            )),
-            other => Err(unsupported_attitude("Supply", other, &["euler"])),
-        }
-    }
-
-    fn repr_string(&self) -> String {
-        let c = self.model.environment().current;
-        format!(
-            "Supply(current_speed={}, current_direction={})",
-            c.speed, c.direction
-        )
-    }
+    pub(crate) model: CoreSupply<f64>,
 }
 
 #[pymethods]
 impl Supply {
     #[new]
     #[pyo3(signature = (current_speed = 0.0, current_direction = 0.0))]
-    fn new(current_speed: f64, current_direction: f64) -> PyResult<Self> {
+    fn new(
+        py: Python<'_>,
+        current_speed: f64,
+        current_direction: f64,
+    ) -> PyResult<pyo3::PyClassInitializer<Self>> {
         if current_speed < 0.0 {
             return Err(marine_err(format!(
                 "current_speed must be >= 0, got {current_speed}"
@@ -65,21 +42,10 @@ impl Supply {
             },
             ..Default::default()
         };
-        Ok(Self {
+        Self {
             model: CoreSupply::new(env).py()?,
-        })
-    }
-
-    /// `x_dot` for `x = [x, y, psi, u, v, r]`, `u = tau = [X, Y, N]`.
-    fn derivative<'py>(
-        &self,
-        py: Python<'py>,
-        x: &Bound<'py, PyAny>,
-        u: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let x: SVector<f64, 6> = vector(x, "x")?;
-        let u: Vector3<f64> = vector(u, "u")?;
-        Ok(to_py1(py, &self.model.derivative(0.0, &x, &u).py()?))
+        }
+        .init(py)
     }
 
     /// `U = sqrt(u^2 + v^2)` (m/s).
@@ -113,28 +79,6 @@ impl Supply {
     fn mass(&self) -> f64 {
         self.model.mass()
     }
-
-    #[getter]
-    fn state_names(&self) -> Vec<&'static str> {
-        supply::STATE_NAMES.to_vec()
-    }
-
-    #[getter]
-    fn input_names(&self) -> Vec<&'static str> {
-        supply::INPUT_NAMES.to_vec()
-    }
-
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
-        let c = slf.get().model.environment().current;
-        let args = (c.speed, c.direction).into_pyobject(slf.py())?;
-        Ok((slf.get_type().into_any(), args))
-    }
-
-    fn __repr__(&self) -> String {
-        self.repr_string()
-    }
 }
 
 fn current_env(current_speed: f64, current_direction: f64) -> PyResult<Environment<f64>> {
@@ -154,52 +98,25 @@ fn current_env(current_speed: f64, current_direction: f64) -> PyResult<Environme
 }
 
 /// The supply vessel with its six propellers (see `marine_dynamics.models.supply_propelled`).
-#[pyclass(module = "marine_dynamics._native", name = "SupplyPropelled", frozen)]
+#[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "SupplyPropelled", frozen)]
 pub struct SupplyPropelled {
-    model: CoreSupplyPropelled<f64>,
-}
-
-impl Simulable for SupplyPropelled {
-    fn sim_model(&self, attitude: &str) -> PyResult<Arc<dyn DynModel>> {
-        match attitude {
-            "euler" => Ok(erase_linearizable::<_, 12, 6>(
-                self.model.clone(),
-                &supply::PROPELLED_STATE_NAMES,
-                &supply::PROPELLED_INPUT_NAMES,
-            )),
-            other => Err(unsupported_attitude("SupplyPropelled", other, &["euler"])),
-        }
-    }
-
-    fn repr_string(&self) -> String {
-        let c = self.model.vessel().environment().current;
-        format!(
-            "SupplyPropelled(current_speed={}, current_direction={})",
-            c.speed, c.direction
-        )
-    }
+    pub(crate) model: CoreSupplyPropelled<f64>,
 }
 
 #[pymethods]
 impl SupplyPropelled {
     #[new]
     #[pyo3(signature = (current_speed = 0.0, current_direction = 0.0))]
-    fn new(current_speed: f64, current_direction: f64) -> PyResult<Self> {
+    fn new(
+        py: Python<'_>,
+        current_speed: f64,
+        current_direction: f64,
+    ) -> PyResult<pyo3::PyClassInitializer<Self>> {
         let env = current_env(current_speed, current_direction)?;
-        Ok(Self {
+        Self {
             model: CoreSupplyPropelled::new(env).py()?,
-        })
-    }
-
-    /// `x_dot` for `x = [x, y, psi, u, v, r, n1..n6]`, `u = n_c` (rad/s).
-    fn derivative<'py>(
-        &self,
-        py: Python<'py>,
-        x: &Bound<'py, PyAny>,
-        u: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let m = self.sim_model("euler")?;
-        derivative_py(py, &*m, 0.0, x, u)
+        }
+        .init(py)
     }
 
     /// `tau = B K (n |n|)` (N, N, N m) for shaft speeds `n` (rad/s), shape (6,).
@@ -225,31 +142,91 @@ impl SupplyPropelled {
 
     /// The vessel without propellers (`Supply`).
     #[getter]
-    fn vessel(&self) -> Supply {
-        Supply {
-            model: self.model.vessel().clone(),
-        }
+    fn vessel(&self, py: Python<'_>) -> PyResult<Py<Supply>> {
+        Py::new(
+            py,
+            Supply {
+                model: self.model.vessel().clone(),
+            }
+            .init(py)?,
+        )
+    }
+}
+
+impl crate::models::Row for Supply {
+    fn repr_string(&self) -> String {
+        let c = self.model.environment().current;
+        format!(
+            "Supply(current_speed={}, current_direction={})",
+            c.speed, c.direction
+        )
     }
 
-    #[getter]
-    fn state_names(&self) -> Vec<&'static str> {
-        supply::PROPELLED_STATE_NAMES.to_vec()
+    fn args<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
+        let c = self.model.environment().current;
+        let args = (c.speed, c.direction).into_pyobject(py)?;
+        Ok((args, None))
+    }
+}
+
+impl crate::models::Row for SupplyPropelled {
+    fn repr_string(&self) -> String {
+        let c = self.model.vessel().environment().current;
+        format!(
+            "SupplyPropelled(current_speed={}, current_direction={})",
+            c.speed, c.direction
+        )
     }
 
-    #[getter]
-    fn input_names(&self) -> Vec<&'static str> {
-        supply::PROPELLED_INPUT_NAMES.to_vec()
+    fn args<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
+        let c = self.model.vessel().environment().current;
+        let args = (c.speed, c.direction).into_pyobject(py)?;
+        Ok((args, None))
     }
+}
 
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
-        let c = slf.get().model.vessel().environment().current;
-        let args = (c.speed, c.direction).into_pyobject(slf.py())?;
-        Ok((slf.get_type().into_any(), args))
-    }
+impl Supply {
+    /// The stub of this class's own members in `_native.pyi` (see `python/tools/gen_stubs.py`).
+    pub const STUB: &str = r#"
+    """The supply vessel DP model (see ``marine_dynamics.models.supply``); pickles."""
 
-    fn __repr__(&self) -> String {
-        self.repr_string()
-    }
+    def __new__(cls, current_speed: float = 0.0, current_direction: float = 0.0) -> Supply: ...
+    def speed(self, x: ArrayLike) -> float:
+        """``U = sqrt(u^2 + v^2)`` (m/s)."""
+    def mass_matrix(self) -> _F:
+        """The mass matrix ``M``, shape (3, 3)."""
+    def damping_matrix(self) -> _F:
+        """The damping matrix ``D``, shape (3, 3)."""
+    def linear_system(self, psi: float) -> tuple[_F, _F]:
+        """``(A, B)`` of ``x_dot = A(psi) x + B tau``, shapes (6, 6) and (6, 3)."""
+    @property
+    def length(self) -> float: ...
+    @property
+    def mass(self) -> float: ...
+"#;
+}
+
+impl SupplyPropelled {
+    /// The stub of this class's own members in `_native.pyi` (see `python/tools/gen_stubs.py`).
+    pub const STUB: &str = r#"
+    """The supply vessel with six propellers (see ``marine_dynamics.models.supply_propelled``)."""
+
+    def __new__(
+        cls, current_speed: float = 0.0, current_direction: float = 0.0
+    ) -> SupplyPropelled: ...
+    def thrust(self, n: ArrayLike) -> _F:
+        """``tau = B K (n |n|)`` (N, N, N m) for shaft speeds ``n`` (rad/s)."""
+    def thrust_matrix(self) -> _F:
+        """``B K``, shape (3, 6)."""
+    @property
+    def shaft_limits(self) -> _F: ...
+    @property
+    def vessel(self) -> Supply: ...
+"#;
 }

@@ -4,27 +4,22 @@
 //! `marine_core::actuators`. Fins are given as a (4, 7) array, one row
 //! `[area, cl_delta, drag_factor, x, y, z, roll_angle]` per fin.
 
-use std::sync::Arc;
-
 use marine_core::actuators::{Fin, FirstOrderLag};
-use marine_core::model::Model;
-use marine_core::models::torpedo::{self, Torpedo as CoreTorpedo};
-use marine_core::nalgebra::{SMatrix, SVector, Vector3};
+use marine_core::models::torpedo::Torpedo as CoreTorpedo;
+use marine_core::nalgebra::{SMatrix, Vector3};
 use marine_core::{Current, Environment};
-use numpy::{PyArray1, PyArray2};
+use numpy::PyArray2;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::convert::{IntoPy, marine_err, matrix, scalar, to_py1, to_py2, vector};
+use crate::convert::{IntoPy, marine_err, matrix, scalar, to_py2};
 use crate::hydrostatics::environment;
-use crate::models::{
-    DynModel, FormState, Simulable, erase_linearizable, form_state, unsupported_attitude,
-};
+use crate::models::{FormState, form_state};
 
 /// The torpedo AUV (see `marine_dynamics.models.torpedo`).
-#[pyclass(module = "marine_dynamics._native", name = "Torpedo", frozen)]
+#[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "Torpedo", frozen)]
 pub struct Torpedo {
-    model: CoreTorpedo<f64>,
+    pub(crate) model: CoreTorpedo<f64>,
 }
 
 impl Torpedo {
@@ -53,45 +48,6 @@ impl Torpedo {
     }
 }
 
-impl Simulable for Torpedo {
-    fn sim_model(&self, attitude: &str) -> PyResult<Arc<dyn DynModel>> {
-        let m = self.model.clone();
-        match attitude {
-            "euler" => Ok(erase_linearizable::<_, 17, 5>(
-                m,
-                &torpedo::STATE_NAMES_EULER,
-                &torpedo::INPUT_NAMES,
-            )),
-            "quaternion" => Ok(erase_linearizable::<_, 18, 5>(
-                m,
-                &torpedo::STATE_NAMES_QUATERNION,
-                &torpedo::INPUT_NAMES,
-            )),
-            other => Err(unsupported_attitude(
-                "Torpedo",
-                other,
-                &["euler", "quaternion"],
-            )),
-        }
-    }
-
-    fn repr_string(&self) -> String {
-        let e = self.env();
-        format!(
-            "Torpedo(water_density={}, gravity={}, current_speed={}, current_direction={}, \
-             current_vertical={}, fin_time_constant={}, fin_limit={}, shaft_time_constant={})",
-            e.water_density,
-            e.gravity,
-            e.current.speed,
-            e.current.direction,
-            e.current.vertical,
-            self.model.fin_servo().time_constant(),
-            self.model.fin_servo().limits().1,
-            self.model.shaft_dynamics().time_constant()
-        )
-    }
-}
-
 /// A state argument of shape (17,) or (18,).
 type State = FormState<17, 18>;
 
@@ -115,6 +71,7 @@ impl Torpedo {
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
+        py: Python<'_>,
         water_density: Option<f64>,
         gravity: Option<f64>,
         current_speed: f64,
@@ -124,7 +81,7 @@ impl Torpedo {
         fin_time_constant: f64,
         fin_limit: Option<f64>,
         shaft_time_constant: f64,
-    ) -> PyResult<Self> {
+    ) -> PyResult<pyo3::PyClassInitializer<Self>> {
         let mut env = environment(water_density, gravity, None)?;
         if current_speed < 0.0 {
             return Err(marine_err(format!(
@@ -162,30 +119,10 @@ impl Torpedo {
         let n_max = model.shaft_dynamics().limits().1;
         let shaft = FirstOrderLag::symmetric(shaft_time_constant, n_max)
             .map_err(|e| marine_err(format!("shaft dynamics: {e}")))?;
-        Ok(Self {
+        Self {
             model: model.with_fin_servo(servo).with_shaft_dynamics(shaft),
-        })
-    }
-
-    /// `x_dot = f(x, u)` for 17 (Euler) or 18 (quaternion) states, `u` of shape (5,).
-    fn derivative<'py>(
-        &self,
-        py: Python<'py>,
-        x: &Bound<'py, PyAny>,
-        u: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let x = state(x, "x")?;
-        let u: SVector<f64, 5> = vector(u, "u")?;
-        match x {
-            FormState::Euler(x) => Ok(to_py1(
-                py,
-                &Model::<f64, 17, 5>::derivative(&self.model, 0.0, &x, &u).py()?,
-            )),
-            FormState::Quaternion(x) => Ok(to_py1(
-                py,
-                &Model::<f64, 18, 5>::derivative(&self.model, 0.0, &x, &u).py()?,
-            )),
         }
+        .init(py)
     }
 
     /// The speed over ground `U = |[u, v, w]|` (m/s) of a 17- or 18-state `x`.
@@ -243,27 +180,30 @@ impl Torpedo {
         let c = &self.env().current;
         (c.speed, c.direction, c.vertical)
     }
+}
 
-    #[getter]
-    fn state_names(&self) -> Vec<&'static str> {
-        torpedo::STATE_NAMES_EULER.to_vec()
+impl crate::models::Row for Torpedo {
+    fn repr_string(&self) -> String {
+        let e = self.env();
+        format!(
+            "Torpedo(water_density={}, gravity={}, current_speed={}, current_direction={}, \
+             current_vertical={}, fin_time_constant={}, fin_limit={}, shaft_time_constant={})",
+            e.water_density,
+            e.gravity,
+            e.current.speed,
+            e.current.direction,
+            e.current.vertical,
+            self.model.fin_servo().time_constant(),
+            self.model.fin_servo().limits().1,
+            self.model.shaft_dynamics().time_constant()
+        )
     }
 
-    #[getter]
-    fn quaternion_state_names(&self) -> Vec<&'static str> {
-        torpedo::STATE_NAMES_QUATERNION.to_vec()
-    }
-
-    #[getter]
-    fn input_names(&self) -> Vec<&'static str> {
-        torpedo::INPUT_NAMES.to_vec()
-    }
-
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
-        let py = slf.py();
-        let s = slf.get();
+    fn args<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
+        let s = self;
         let e = s.env();
         let t = s.fin_table();
         let rows: Vec<Vec<f64>> = (0..4)
@@ -281,10 +221,49 @@ impl Torpedo {
             s.model.shaft_dynamics().time_constant(),
         )
             .into_pyobject(py)?;
-        Ok((slf.get_type().into_any(), args))
+        Ok((args, None))
     }
+}
 
-    fn __repr__(&self) -> String {
-        self.repr_string()
-    }
+impl Torpedo {
+    /// The stub of this class's own members in `_native.pyi` (see `python/tools/gen_stubs.py`).
+    pub const STUB: &str = r#"
+    """The torpedo AUV with four fins (see ``marine_dynamics.models.torpedo``); pickles."""
+
+    def __new__(
+        cls,
+        water_density: float | None = None,
+        gravity: float | None = None,
+        current_speed: float = 0.0,
+        current_direction: float = 0.0,
+        current_vertical: float = 0.0,
+        fins: ArrayLike | None = None,
+        fin_time_constant: float = 0.1,
+        fin_limit: float | None = None,
+        shaft_time_constant: float = 0.1,
+    ) -> Torpedo: ...
+    def speed(self, x: ArrayLike) -> float:
+        """``U = |[u, v, w]|`` (m/s) of a 17- or 18-state ``x``."""
+    def mass_matrix(self) -> _F:
+        """``M = M_RB + M_A``, shape (6, 6)."""
+    @property
+    def fins(self) -> _F:
+        """Shape (4, 7): ``[area, cl_delta, drag_factor, x, y, z, roll_angle]`` per fin."""
+    @property
+    def fin_servo(self) -> tuple[float, float]:
+        """``(time_constant, limit)`` (s, rad)."""
+    @property
+    def shaft_dynamics(self) -> tuple[float, float]:
+        """``(time_constant, n_max)`` (s, rad/s)."""
+    @property
+    def weight(self) -> float:
+        """``W = B`` (N)."""
+    @property
+    def water_density(self) -> float: ...
+    @property
+    def gravity(self) -> float: ...
+    @property
+    def current(self) -> tuple[float, float, float]:
+        """``(speed, direction, vertical)`` (m/s, rad, m/s)."""
+"#;
 }

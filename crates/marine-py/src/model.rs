@@ -1,0 +1,382 @@
+//! The native base class `Model` of every bound model (the pattern of tokenizers' `PyModel`).
+//!
+//! A `Model` holds the core model erased to [`marine_core::model::DynModel`] in each of its
+//! attitude forms (`"euler"` first, then `"quaternion"` or `"maneuvering"` where the model has
+//! them), the text of its `repr` and the arguments that rebuild it. Everything common to the
+//! library models lives here once: `derivative(x, u, t=0)`, state and input names with units,
+//! roles, limits, signs, `n_x`/`n_u`, `__repr__` and `__reduce__`. Each library model is a
+//! subclass generated from one row of the table in [`crate::models`].
+
+use std::sync::Arc;
+
+use marine_core::model::{DynModel, Role, Signature};
+use numpy::PyArray1;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyTuple};
+
+use crate::convert::{IntoPy, array, marine_err, shape_text};
+
+/// A core model erased with run-time sizes, shared between the `Model` and its runs.
+pub type Core = Arc<dyn DynModel + Send + Sync>;
+
+/// One attitude form of a model: its name and the erased core model.
+pub struct Form {
+    /// `"euler"`, `"quaternion"` or `"maneuvering"`.
+    pub name: &'static str,
+    /// The erased model of this form.
+    pub model: Core,
+}
+
+/// The base class of every model (see the module documentation); frozen, subclassable.
+#[pyclass(subclass, frozen, module = "marine_dynamics._native", name = "Model")]
+pub struct Model {
+    class: &'static str,
+    forms: Vec<Form>,
+    repr: String,
+    args: Py<PyTuple>,
+    kwargs: Option<Py<PyDict>>,
+    ctor: Option<&'static str>,
+}
+
+/// The name of a role in `Model.roles` and `Model.state_roles` / `input_roles` (`None` for
+/// [`Role::Other`]).
+fn role_name(role: Role) -> Option<&'static str> {
+    Some(match role {
+        Role::North => "x",
+        Role::East => "y",
+        Role::Down => "z",
+        Role::Roll => "phi",
+        Role::Pitch => "theta",
+        Role::Yaw => "psi",
+        Role::Quaternion => "quaternion",
+        Role::Surge => "u",
+        Role::Sway => "v",
+        Role::Heave => "w",
+        Role::RollRate => "p",
+        Role::PitchRate => "q",
+        Role::YawRate => "r",
+        Role::Rudder => "rudder",
+        Role::SternPlane => "stern_plane",
+        Role::BowPlane => "bow_plane",
+        Role::RollFin => "roll_fin",
+        Role::Shaft => "shaft",
+        Role::Force(i) => ["X", "Y", "Z", "K", "M", "N"]
+            .get(usize::from(i))
+            .copied()?,
+        _ => return None,
+    })
+}
+
+impl Model {
+    /// A model named `class` with the forms `forms` (the first is the default), its `repr`
+    /// text and the arguments `type(self)(*args, **kwargs)` (or `type(self).<ctor>(*args)`)
+    /// that rebuild it.
+    pub fn new(
+        class: &'static str,
+        forms: Vec<Form>,
+        repr: String,
+        args: Bound<'_, PyTuple>,
+        kwargs: Option<Bound<'_, PyDict>>,
+        ctor: Option<&'static str>,
+    ) -> Self {
+        debug_assert!(!forms.is_empty());
+        Self {
+            class,
+            forms,
+            repr,
+            args: args.unbind(),
+            kwargs: kwargs.map(Bound::unbind),
+            ctor,
+        }
+    }
+
+    /// The erased model of the form named `attitude`.
+    ///
+    /// # Errors
+    /// `MarineError` for a form the model does not have.
+    pub fn form(&self, attitude: &str) -> PyResult<Core> {
+        self.forms
+            .iter()
+            .find(|f| f.name == attitude)
+            .map(|f| f.model.clone())
+            .ok_or_else(|| {
+                let names: Vec<&str> = self.forms.iter().map(|f| f.name).collect();
+                marine_err(format!(
+                    "attitude must be one of {names:?} for {}, got {attitude:?}",
+                    self.class
+                ))
+            })
+    }
+
+    /// The form with `n_x` states (`None`: the default form); the default form when none has
+    /// `n_x` states.
+    pub fn form_by_len(&self, n_x: Option<usize>) -> Core {
+        n_x.and_then(|n| self.forms.iter().find(|f| f.model.n_x() == n))
+            .unwrap_or(&self.forms[0])
+            .model
+            .clone()
+    }
+
+    /// The `repr` text.
+    pub fn repr_text(&self) -> &str {
+        &self.repr
+    }
+
+    fn named_form_states(&self, name: &str) -> PyResult<Vec<&'static str>> {
+        match self.forms.iter().find(|f| f.name == name) {
+            Some(f) => Ok(f.model.signature().states().map(|q| q.name).collect()),
+            None => Err(pyo3::exceptions::PyAttributeError::new_err(format!(
+                "{} has no {name} form",
+                self.class
+            ))),
+        }
+    }
+
+    fn signature(&self) -> Signature {
+        self.forms[0].model.signature()
+    }
+
+    fn shapes(&self) -> String {
+        let shapes: Vec<String> = self
+            .forms
+            .iter()
+            .map(|f| format!("({},) ({})", f.model.n_x(), f.name))
+            .collect();
+        shapes.join(" or ")
+    }
+}
+
+#[pymethods]
+impl Model {
+    /// `x_dot = f(t, x, u)`: the form is picked by `len(x)` (Euler angles, a quaternion, or the
+    /// maneuvering form); `t` in s.
+    #[pyo3(signature = (x, u, t = 0.0))]
+    fn derivative<'py>(
+        &self,
+        py: Python<'py>,
+        x: &Bound<'py, PyAny>,
+        u: &Bound<'py, PyAny>,
+        t: f64,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let (xs, xd) = array(x, "x")?;
+        let form = self
+            .forms
+            .iter()
+            .find(|f| xs == [f.model.n_x()])
+            .ok_or_else(|| {
+                marine_err(format!(
+                    "x must have shape {}, got {}",
+                    self.shapes(),
+                    shape_text(&xs)
+                ))
+            })?;
+        let m = &form.model;
+        let (us, ud) = array(u, "u")?;
+        if us != [m.n_u()] {
+            return Err(marine_err(format!(
+                "u must have shape ({},), got {}",
+                m.n_u(),
+                shape_text(&us)
+            )));
+        }
+        for (name, v) in [("x", &xd), ("u", &ud)] {
+            if let Some(i) = v.iter().position(|z| !z.is_finite()) {
+                return Err(marine_err(format!(
+                    "{name} must be finite, got {} at index {i}",
+                    v[i]
+                )));
+            }
+        }
+        if !t.is_finite() {
+            return Err(marine_err(format!("t must be finite, got {t}")));
+        }
+        let mut xdot = vec![0.0; m.n_x()];
+        m.derivative_into(t, &xd, &ud, None, &mut xdot).py()?;
+        if let Some(i) = xdot.iter().position(|z| !z.is_finite()) {
+            return Err(marine_err(format!(
+                "the derivative is not finite at index {i} for these x and u (u out of the \
+                 model's range?)"
+            )));
+        }
+        Ok(PyArray1::from_vec(py, xdot))
+    }
+
+    /// The number of states of the default form.
+    #[getter]
+    fn n_x(&self) -> usize {
+        self.forms[0].model.n_x()
+    }
+
+    /// The number of inputs.
+    #[getter]
+    fn n_u(&self) -> usize {
+        self.forms[0].model.n_u()
+    }
+
+    /// The attitude forms, default first (`"euler"`, `"quaternion"`, `"maneuvering"`).
+    #[getter]
+    fn attitude_forms(&self) -> Vec<&'static str> {
+        self.forms.iter().map(|f| f.name).collect()
+    }
+
+    /// The state names of the default form.
+    #[getter]
+    fn state_names(&self) -> Vec<&'static str> {
+        self.signature().states().map(|q| q.name).collect()
+    }
+
+    /// The SI units of the states of the default form.
+    #[getter]
+    fn state_units(&self) -> Vec<&'static str> {
+        self.signature().states().map(|q| q.unit).collect()
+    }
+
+    /// The state names of the form `attitude`.
+    fn form_state_names(&self, attitude: &str) -> PyResult<Vec<&'static str>> {
+        Ok(self
+            .form(attitude)?
+            .signature()
+            .states()
+            .map(|q| q.name)
+            .collect())
+    }
+
+    /// The state names of the quaternion form (`AttributeError` for a model without one).
+    #[getter]
+    fn quaternion_state_names(&self) -> PyResult<Vec<&'static str>> {
+        self.named_form_states("quaternion")
+    }
+
+    /// The state names of the maneuvering form `[x, y, psi, u, v, r, …]` (`AttributeError` for
+    /// a model without one).
+    #[getter]
+    fn maneuvering_state_names(&self) -> PyResult<Vec<&'static str>> {
+        self.named_form_states("maneuvering")
+    }
+
+    /// The input names.
+    #[getter]
+    fn input_names(&self) -> Vec<&'static str> {
+        self.signature()
+            .inputs
+            .iter()
+            .map(|s| s.quantity.name)
+            .collect()
+    }
+
+    /// The SI units of the inputs.
+    #[getter]
+    fn input_units(&self) -> Vec<&'static str> {
+        self.signature()
+            .inputs
+            .iter()
+            .map(|s| s.quantity.unit)
+            .collect()
+    }
+
+    /// `(min, max)` of each input (its units; `-inf`/`inf` where none).
+    #[getter]
+    fn input_bounds(&self) -> Vec<(f64, f64)> {
+        self.signature()
+            .inputs
+            .iter()
+            .map(|s| (s.min, s.max))
+            .collect()
+    }
+
+    /// The sign of the rate a positive value of each input produces (yaw rate for a rudder,
+    /// pitch rate for a plane, roll rate for a roll fin, surge for a shaft; 0 where none).
+    #[getter]
+    fn input_signs(&self) -> Vec<i8> {
+        self.signature().inputs.iter().map(|s| s.sign).collect()
+    }
+
+    /// The sign of the yaw rate each input produces when it steers by thrust (a twin-screw
+    /// craft's port shaft `+1`, starboard `-1`; 0 for the others).
+    #[getter]
+    fn input_yaw_signs(&self) -> Vec<i8> {
+        self.signature().inputs.iter().map(|s| s.yaw).collect()
+    }
+
+    /// The role of each state of the default form (`"psi"`, `"r"`, `"rudder"`, …; `None`
+    /// for a state without one).
+    #[getter]
+    fn state_roles(&self) -> Vec<Option<&'static str>> {
+        self.signature()
+            .states()
+            .map(|q| role_name(q.role))
+            .collect()
+    }
+
+    /// The role of each input (`"rudder"`, `"stern_plane"`, `"shaft"`, `"X"`…`"N"`, or `None`).
+    #[getter]
+    fn input_roles(&self) -> Vec<Option<&'static str>> {
+        self.signature()
+            .inputs
+            .iter()
+            .map(|s| role_name(s.quantity.role))
+            .collect()
+    }
+
+    /// `{"states": {role: index}, "inputs": {role: index}}`: the index of the first state and
+    /// input with each role (`"psi"`, `"r"`, `"u"`, `"rudder"`, `"shaft"`, …) in the default
+    /// form.
+    #[getter]
+    fn roles<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let sig = self.signature();
+        let states = PyDict::new(py);
+        for (i, q) in sig.states().enumerate() {
+            if let Some(n) = role_name(q.role)
+                && !states.contains(n)?
+            {
+                states.set_item(n, i)?;
+            }
+        }
+        let inputs = PyDict::new(py);
+        for (i, s) in sig.inputs.iter().enumerate() {
+            if let Some(n) = role_name(s.quantity.role)
+                && !inputs.contains(n)?
+            {
+                inputs.set_item(n, i)?;
+            }
+        }
+        let d = PyDict::new(py);
+        d.set_item("states", states)?;
+        d.set_item("inputs", inputs)?;
+        Ok(d)
+    }
+
+    /// The model's name in the core registry's family (`"remus100"`, `"norrbin"`, …).
+    #[getter]
+    fn model_name(&self) -> &'static str {
+        self.signature().name
+    }
+
+    /// Pickles by the constructor arguments (an exact round trip).
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let py = slf.py();
+        let this = slf.get();
+        let ty = slf.get_type().into_any();
+        let args = this.args.bind(py).clone();
+        let ctor = match (this.ctor, &this.kwargs) {
+            (Some(name), _) => ty.getattr(name)?,
+            (None, None) => ty,
+            (None, Some(kw)) => py
+                .import("functools")?
+                .getattr("partial")?
+                .call((ty,), Some(kw.bind(py)))?,
+        };
+        Ok((ctor, args))
+    }
+
+    fn __repr__(&self) -> String {
+        self.repr.clone()
+    }
+}
+
+/// Registers the class.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<Model>()
+}
