@@ -79,6 +79,7 @@ python-checks: wheel sdist abi3-smoke
 	$(VENV)/bin/ruff check python examples benches/python
 	$(VENV)/bin/ruff format --check python examples benches/python
 	$(PY) -m pytest
+	$(PY) python/tools/gen_stubs.py --check
 	$(PY) -m mypy.stubtest marine_dynamics --allowlist python/stubtest-allowlist.txt
 
 test: rust-checks nostd python-checks

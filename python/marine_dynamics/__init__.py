@@ -69,7 +69,7 @@ from . import (
     unit_checks,
 )
 from ._math import h_matrix, skew, ssa, vex
-from ._native import Craft, MarineError, __version__
+from ._native import Craft, MarineError, Model, __version__
 from .simulation import Simulator, Trajectory
 from .unit_checks import MarineWarning
 
@@ -77,6 +77,7 @@ __all__ = [
     "Craft",
     "MarineError",
     "MarineWarning",
+    "Model",
     "Simulator",
     "Trajectory",
     "__version__",

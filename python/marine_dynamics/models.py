@@ -1,8 +1,10 @@
 """Complete vehicle models, built once and simulated with :class:`~marine_dynamics.Simulator`.
 
-Each builder returns a native, immutable model object with ``derivative(x, u)``,
-``state_names`` and ``input_names``; pass it to :class:`~marine_dynamics.Simulator` in place
-of a :class:`~marine_dynamics.Craft`. States follow the project convention ``x = [eta; nu]``
+Each builder returns a native, immutable model object, a subclass of :class:`Model` (the one
+base class: ``derivative(x, u, t=0)``, ``state_names``/``state_units``,
+``input_names``/``input_units``, ``roles``, ``input_bounds``, ``input_signs``, pickling); pass
+it to :class:`~marine_dynamics.Simulator` in place of a :class:`~marine_dynamics.Craft` (also a
+``Model``). The classes themselves are here too (:data:`ALL` lists them). States follow the project convention ``x = [eta; nu]``
 (12 numbers with Euler angles, 13 with a unit quaternion ``[eta, eps1, eps2, eps3]`` at
 index 3); inputs are actuator commands in SI units.
 """
@@ -14,6 +16,25 @@ from . import unit_checks as _unit_checks
 from ._types import ArrayLike
 
 __all__ = [
+    "ALL",
+    "Clarke83",
+    "Container",
+    "Dsrv",
+    "LinearContainer",
+    "Mariner",
+    "Model",
+    "NavalVessel",
+    "Norrbin",
+    "NpsAuv",
+    "Osv",
+    "Otter",
+    "Remus100",
+    "Remus100Prestero",
+    "Semisub",
+    "Supply",
+    "SupplyPropelled",
+    "Tanker",
+    "Torpedo",
     "clarke83",
     "container",
     "dsrv",
@@ -33,6 +54,34 @@ __all__ = [
     "torpedo",
     "zeefakkel",
 ]
+
+#: The base class of every model (native).
+Model = _native.Model
+Remus100 = _native.Remus100
+Remus100Prestero = _native.Remus100Prestero
+NpsAuv = _native.NpsAuv
+Torpedo = _native.Torpedo
+Otter = _native.Otter
+Osv = _native.Osv
+Semisub = _native.Semisub
+Dsrv = _native.Dsrv
+Supply = _native.Supply
+SupplyPropelled = _native.SupplyPropelled
+Clarke83 = _native.Clarke83
+Mariner = _native.Mariner
+Container = _native.Container
+LinearContainer = _native.LinearContainer
+Tanker = _native.Tanker
+NavalVessel = _native.NavalVessel
+Norrbin = _native.Norrbin
+
+#: Every library model class, in the order of the binding's model table (``Craft`` is a
+#: ``Model`` too but is built from a description, not a library model).
+ALL: tuple[type[Model], ...] = tuple(
+    getattr(_native, row["class"])
+    for row in _native._model_table()
+    if row["class"] not in ("Model", "Craft")
+)
 
 
 def remus100(

@@ -376,6 +376,69 @@ impl Model {
     }
 }
 
+/// The stub of the base class in `_native.pyi` (see `python/tools/gen_stubs.py`).
+pub const STUB: &str = r#"
+    """The base class of every model: ``x_dot = f(t, x, u)`` with names, units, roles and limits.
+
+    Every class of ``marine_dynamics.models`` and :class:`Craft` is a subclass; a
+    :class:`Simulator`, the trials, trim and linearisation accept any ``Model``. Immutable;
+    pickles exactly (``pickle.loads(pickle.dumps(m))`` has the same ``repr`` and derivative).
+    """
+
+    def derivative(self, x: ArrayLike, u: ArrayLike, t: float = 0.0) -> _F:
+        """``x_dot = f(t, x, u)``; the attitude form is picked by ``len(x)``; every value finite."""
+    @property
+    def n_x(self) -> int:
+        """The number of states of the default (first) form."""
+    @property
+    def n_u(self) -> int:
+        """The number of inputs."""
+    @property
+    def attitude_forms(self) -> list[str]:
+        """The forms, default first: ``"euler"``, ``"quaternion"``, ``"maneuvering"``."""
+    @property
+    def state_names(self) -> list[str]:
+        """The state names of the default form."""
+    @property
+    def state_units(self) -> list[str]:
+        """The SI units of the states of the default form."""
+    def form_state_names(self, attitude: str) -> list[str]:
+        """The state names of the form ``attitude``."""
+    @property
+    def quaternion_state_names(self) -> list[str]:
+        """The state names of the quaternion form (``AttributeError`` without one)."""
+    @property
+    def maneuvering_state_names(self) -> list[str]:
+        """The state names of the maneuvering form (``AttributeError`` without one)."""
+    @property
+    def input_names(self) -> list[str]:
+        """The input names."""
+    @property
+    def input_units(self) -> list[str]:
+        """The SI units of the inputs."""
+    @property
+    def input_bounds(self) -> list[tuple[float, float]]:
+        """``(min, max)`` of each input (``-inf``/``inf`` where none)."""
+    @property
+    def input_signs(self) -> list[int]:
+        """The sign of the rate a positive value of each input produces (0 where none)."""
+    @property
+    def input_yaw_signs(self) -> list[int]:
+        """The yaw-rate sign of each input that steers by thrust (0 for the others)."""
+    @property
+    def state_roles(self) -> list[str | None]:
+        """The role of each state (``"psi"``, ``"r"``, ``"rudder"``, ...; ``None`` for none)."""
+    @property
+    def input_roles(self) -> list[str | None]:
+        """The role of each input (``"rudder"``, ``"stern_plane"``, ``"shaft"``, ``"X"``...)."""
+    @property
+    def roles(self) -> dict[str, dict[str, int]]:
+        """``{"states": {role: index}, "inputs": {role: index}}`` (first index of each role)."""
+    @property
+    def model_name(self) -> str:
+        """The model's family name in the core registry (``"remus100"``, ``"norrbin"``, ...)."""
+"#;
+
 /// Registers the class.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Model>()

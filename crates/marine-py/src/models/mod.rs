@@ -145,12 +145,17 @@ model_table! {
 
 use crate::craft;
 
-/// The table as Python data: `[{"class", "forms": [(name, n_x, n_u)], "stub"}]`, for the stub
-/// generator.
+/// The table as Python data for the stub generator: `[{"class", "forms": [(name, n_x, n_u)],
+/// "stub"}]`, the base class `Model` first (no forms).
 #[pyfunction]
 fn _model_table(py: Python<'_>) -> PyResult<Vec<Bound<'_, PyDict>>> {
-    TABLE
-        .iter()
+    let base = RowInfo {
+        class: "Model",
+        forms: &[],
+        stub: crate::model::STUB,
+    };
+    std::iter::once(&base)
+        .chain(TABLE.iter())
         .map(|r| {
             let d = PyDict::new(py);
             d.set_item("class", r.class)?;

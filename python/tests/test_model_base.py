@@ -1,0 +1,243 @@
+"""The one native base class ``Model``: every model class is a subclass generated from the
+binding's model table, with derivative, names, units, roles, limits and pickling in one place."""
+
+from __future__ import annotations
+
+import importlib.util
+import math
+import pickle
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import marine_dynamics as md
+from marine_dynamics import MarineError, _native, models
+
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLES = ROOT / "examples"
+
+
+def _instances() -> list[md.Model]:
+    return [
+        models.remus100(current_speed=0.2, current_direction=0.4),
+        models.remus100_prestero(),
+        models.npsauv(),
+        models.torpedo(),
+        models.otter(),
+        models.osv(),
+        models.semisub(),
+        models.dsrv(),
+        models.supply(),
+        models.supply_propelled(),
+        models.clarke83(),
+        models.mariner(),
+        models.container(),
+        models.linear_container(),
+        models.tanker(),
+        models.navalvessel(),
+        models.frigate(8.0),
+        models.zeefakkel(4.0),
+        md.Craft.from_toml(EXAMPLES / "auv.toml"),
+    ]
+
+
+INSTANCES = _instances()
+IDS = [type(m).__name__ + "-" + m.model_name for m in INSTANCES]
+
+
+def _state(m: md.Model, form: str = "euler") -> np.ndarray:
+    """A finite state of the form ``form`` away from rest (forward speed, small rates), with a
+    unit quaternion if the form has one."""
+    names = m.form_state_names(form)
+    rng = np.random.default_rng(len(names))
+    x = 0.05 * rng.standard_normal(len(names))
+    if "eta" in names:
+        i = names.index("eta")
+        q = np.array([1.0, 0.02, -0.01, 0.03])
+        x[i : i + 4] = q / np.linalg.norm(q)
+    if "u" in names:
+        x[names.index("u")] = 1.5
+    return x
+
+
+def _input(m: md.Model) -> np.ndarray:
+    lo, hi = np.array(m.input_bounds).T
+    u = np.zeros(m.n_u)
+    finite = np.isfinite(lo) & np.isfinite(hi)
+    u[finite] = 0.3 * lo[finite] + 0.4 * hi[finite]
+    return u
+
+
+def test_table_lists_every_class_once() -> None:
+    rows = _native._model_table()
+    assert rows[0]["class"] == "Model"
+    names = [r["class"] for r in rows[1:]]
+    assert len(names) == len(set(names))
+    assert set(names) == {c.__name__ for c in models.ALL} | {"Craft"}
+    assert {type(m).__name__ for m in INSTANCES} == set(names)
+    for r in rows[1:]:
+        cls = getattr(_native, r["class"])
+        assert issubclass(cls, md.Model)
+        assert cls.__module__ == "marine_dynamics._native"
+
+
+@pytest.mark.parametrize("m", INSTANCES, ids=IDS)
+def test_every_model_is_a_model(m: md.Model) -> None:
+    assert isinstance(m, md.Model)
+    assert isinstance(m, _native.Model)
+    assert type(m) in models.ALL or isinstance(m, md.Craft)
+
+
+@pytest.mark.parametrize("m", INSTANCES, ids=IDS)
+def test_names_units_roles_are_consistent(m: md.Model) -> None:
+    assert len(m.state_names) == len(m.state_units) == len(m.state_roles) == m.n_x
+    assert len(m.input_names) == len(m.input_units) == m.n_u
+    assert len(m.input_bounds) == len(m.input_signs) == len(m.input_roles) == m.n_u
+    assert len(m.input_yaw_signs) == m.n_u
+    assert all(u for u in m.state_units + m.input_units)
+    assert m.attitude_forms[0] == "euler"
+    for lo, hi in m.input_bounds:
+        assert lo <= hi
+    roles = m.roles
+    assert set(roles) == {"states", "inputs"}
+    for role, i in roles["states"].items():
+        assert m.state_roles[i] == role
+        assert m.state_roles.index(role) == i
+    for role, i in roles["inputs"].items():
+        assert m.input_roles[i] == role
+    assert "r" in roles["states"] or m.model_name == "dsrv"
+    # the Simulator and the names helper agree with the base class
+    sim = md.Simulator(m, 0.1)
+    assert sim.state_names == m.state_names
+    assert sim.input_names == m.input_names
+    assert _native.model_names(m) == (m.state_names, m.input_names)
+    for form in m.attitude_forms:
+        assert len(m.form_state_names(form)) == md.Simulator(m, 0.1, attitude=form).n_x
+    with pytest.raises(MarineError, match="attitude must be one of"):
+        m.form_state_names("polar")
+
+
+def test_roles_name_the_heading_and_the_rudder() -> None:
+    auv = models.remus100()
+    assert auv.roles["states"]["psi"] == auv.state_names.index("psi") == 5
+    assert auv.roles["inputs"]["rudder"] == 0
+    assert auv.input_units == ["rad", "rad", "rad/s"]
+    usv = models.otter()
+    assert "rudder" not in usv.roles["inputs"]
+    assert usv.input_roles == ["shaft", "shaft"]
+    assert sorted(usv.input_yaw_signs) == [-1, 1]
+    assert models.frigate(8.0).maneuvering_state_names == ["x", "y", "psi", "u", "v", "r", "delta"]
+    assert not hasattr(models.mariner(), "quaternion_state_names")
+    assert len(auv.quaternion_state_names) == 13
+
+
+@pytest.mark.parametrize("m", INSTANCES, ids=IDS)
+def test_derivative_agrees_with_the_dual_number_model(m: md.Model) -> None:
+    """The erased derivative equals ``f0`` of the exact linearisation (another code path: the
+    model rebuilt on dual numbers), in every form."""
+    for form in m.attitude_forms:
+        n_x = len(m.form_state_names(form))
+        x, u = _state(m, form), _input(m)
+        if isinstance(m, md.Craft):
+            u = np.array([10.0, 1.0, 0.5, 0.1, 0.2, 0.3])
+        xdot = m.derivative(x, u)
+        assert xdot.shape == (n_x,)
+        assert np.all(np.isfinite(xdot))
+        if form != "maneuvering":  # the linearisation reads the default form of a 7-state x
+            _, _, _, f0 = _native.linearize_exact(m, x, u)
+            np.testing.assert_allclose(xdot, f0, rtol=1e-12, atol=1e-12)
+        # t is accepted (the library models are time-invariant)
+        np.testing.assert_array_equal(m.derivative(x, u, 3.0), xdot)
+        # the Simulator's rhs is the same function
+        sim = md.Simulator(m, 0.1, attitude=form)
+        np.testing.assert_array_equal(sim.rhs(0.0, x, u), xdot)
+
+
+@pytest.mark.parametrize("m", INSTANCES, ids=IDS)
+def test_pickle_round_trip_is_exact(m: md.Model) -> None:
+    clone = pickle.loads(pickle.dumps(m))
+    assert type(clone) is type(m)
+    assert repr(clone) == repr(m)
+    x, u = _state(m), _input(m)
+    if isinstance(m, md.Craft):
+        u = np.ones(6)
+    np.testing.assert_array_equal(clone.derivative(x, u), m.derivative(x, u))
+
+
+@pytest.mark.parametrize("m", INSTANCES, ids=IDS)
+def test_shapes_and_non_finite_values_raise_naming_the_argument(m: md.Model) -> None:
+    x, u = _state(m), _input(m)
+    if isinstance(m, md.Craft):
+        with pytest.raises(MarineError, match="tau"):
+            m.derivative(x, np.zeros(2))
+        return
+    with pytest.raises(MarineError, match=rf"x must have shape \({m.n_x},\)"):
+        m.derivative(np.zeros(m.n_x + 5), u)
+    with pytest.raises(MarineError, match=rf"u must have shape \({m.n_u},\)"):
+        m.derivative(x, np.zeros(m.n_u + 1))
+    bad = x.copy()
+    bad[-1] = np.nan
+    with pytest.raises(MarineError, match="x must be finite"):
+        m.derivative(bad, u)
+    bad = u.copy()
+    bad[0] = np.inf
+    with pytest.raises(MarineError, match="u must be finite"):
+        m.derivative(x, bad)
+    with pytest.raises(MarineError, match="t must be finite"):
+        m.derivative(x, u, math.nan)
+
+
+def test_non_finite_results_raise() -> None:
+    """DSRV with a huge stern-plane command and the propelled supply vessel with NaN shaft
+    speeds used to return inf/NaN silently."""
+    dsrv = models.dsrv()
+    x = np.array([0.0, 0.0, 0.0, 0.0, 0.0])
+    with pytest.raises(MarineError, match="not finite|finite"):
+        dsrv.derivative(x, [1e308])
+    ship = models.supply_propelled()
+    with pytest.raises(MarineError, match="u must be finite"):
+        ship.derivative(np.zeros(12), np.full(6, np.nan))
+
+
+def test_models_keeps_the_builders_and_lists_the_classes() -> None:
+    assert models.Remus100 is _native.Remus100
+    assert models.Model is md.Model is _native.Model
+    assert len(models.ALL) == 17
+    assert all(issubclass(c, models.Model) for c in models.ALL)
+    assert isinstance(models.remus100(), models.Remus100)
+    assert isinstance(models.frigate(8.0), models.Norrbin)
+
+
+def _autopilots():  # type: ignore[no-untyped-def]
+    spec = importlib.util.spec_from_file_location("autopilots_example", EXAMPLES / "autopilots.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_one_heading_autopilot_turns_every_vessel_by_30_degrees() -> None:
+    turns = _autopilots().turn_fleet(60.0)
+    assert [t[0] for t in turns] == ["remus100", "npsauv", "otter", "torpedo", "craft"]
+    for name, change, _overshoot in turns:
+        assert abs(change - math.radians(30.0)) < math.radians(1.0), (name, change)
+
+
+def test_feedback_linearisation_tracks_surge_and_yaw_rate() -> None:
+    for t, u, u_ref, r, r_ref in _autopilots().track_remus(30.0):
+        if t >= 20.0:
+            assert abs(u - u_ref) < 0.01 * u_ref, (t, u, u_ref)
+            assert abs(r - r_ref) < 0.01 * r_ref, (t, r, r_ref)
+
+
+def test_the_committed_stub_is_the_generated_one() -> None:
+    done = subprocess.run(
+        [sys.executable, str(ROOT / "python" / "tools" / "gen_stubs.py"), "--check"],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert done.returncode == 0, done.stdout + done.stderr

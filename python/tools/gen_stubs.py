@@ -1,0 +1,79 @@
+"""Generate the model part of ``marine_dynamics/_native.pyi`` from the binding's model table.
+
+The table (``crates/marine-py/src/models/mod.rs``, exported as ``_native._model_table()``) lists
+the base class ``Model`` and every model class with the stub text of its own members. This
+script writes the classes between the marker comments of ``_native.pyi``; with ``--check`` it
+writes nothing and exits with status 1 when the committed stub differs from the generated one.
+
+    python python/tools/gen_stubs.py            # rewrite the stub
+    python python/tools/gen_stubs.py --check    # CI: fail on a stale stub
+"""
+
+from __future__ import annotations
+
+import argparse
+import difflib
+import sys
+from pathlib import Path
+
+BEGIN = "# <generated: models> (python/tools/gen_stubs.py; edit the model table, not this block)"
+END = "# </generated: models>"
+STUB = Path(__file__).resolve().parents[1] / "marine_dynamics" / "_native.pyi"
+
+
+def generate() -> str:
+    """The generated block, markers included."""
+    from marine_dynamics import _native
+
+    rows = _native._model_table()
+    out = [BEGIN]
+    for row in rows:
+        name = row["class"]
+        out.append("")
+        if name == "Model":
+            out.append("class Model:")
+        else:
+            forms = ", ".join(f"{f} ({nx} states, {nu} inputs)" for f, nx, nu in row["forms"])
+            out.append(f"# {name}: {forms}")
+            out.append("@final")
+            out.append(f"class {name}(Model):")
+        body = row["stub"].strip("\n")
+        out.append(body if body.strip() else "    ...")
+    out.append("")
+    out.append("# Every model the Simulator, the trials, trim and linearisation accept.")
+    out.append("_Model = Model")
+    out.append(END)
+    return "\n".join(out) + "\n"
+
+
+def splice(text: str, block: str) -> str:
+    """``text`` with the generated block replaced by ``block``."""
+    try:
+        start = text.index(BEGIN)
+        end = text.index(END, start) + len(END) + 1
+    except ValueError:
+        sys.exit(f"{STUB}: the markers {BEGIN!r} ... {END!r} are missing")
+    return text[:start] + block + text[end:]
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--check", action="store_true", help="fail if the stub is stale")
+    args = parser.parse_args()
+    old = STUB.read_text()
+    new = splice(old, generate())
+    if args.check:
+        if new != old:
+            diff = difflib.unified_diff(
+                old.splitlines(), new.splitlines(), "committed", "generated", lineterm=""
+            )
+            print("\n".join(diff))
+            print(f"{STUB} is stale: run python python/tools/gen_stubs.py", file=sys.stderr)
+            return 1
+        return 0
+    STUB.write_text(new)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
