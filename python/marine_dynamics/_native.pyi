@@ -519,6 +519,617 @@ def modal_from_mdg(m: ArrayLike, d: ArrayLike, g: ArrayLike) -> tuple[_F, _F, _F
 
 # --- models (crates/marine-py/src/model.rs, models/) -----------------------------------------
 # <generated: models> (python/tools/gen_stubs.py; edit the model table, not this block)
+
+class Model:
+    """The base class of every model: ``x_dot = f(t, x, u)`` with names, units, roles and limits.
+
+    Every class of ``marine_dynamics.models`` and :class:`Craft` is a subclass; a
+    :class:`Simulator`, the trials, trim and linearisation accept any ``Model``. Immutable;
+    pickles exactly (``pickle.loads(pickle.dumps(m))`` has the same ``repr`` and derivative).
+    """
+
+    def derivative(self, x: ArrayLike, u: ArrayLike, t: float = 0.0) -> _F:
+        """``x_dot = f(t, x, u)``; the attitude form is picked by ``len(x)``; every value finite."""
+    @property
+    def n_x(self) -> int:
+        """The number of states of the default (first) form."""
+    @property
+    def n_u(self) -> int:
+        """The number of inputs."""
+    @property
+    def attitude_forms(self) -> list[str]:
+        """The forms, default first: ``"euler"``, ``"quaternion"``, ``"maneuvering"``."""
+    @property
+    def state_names(self) -> list[str]:
+        """The state names of the default form."""
+    @property
+    def state_units(self) -> list[str]:
+        """The SI units of the states of the default form."""
+    def form_state_names(self, attitude: str) -> list[str]:
+        """The state names of the form ``attitude``."""
+    @property
+    def quaternion_state_names(self) -> list[str]:
+        """The state names of the quaternion form (``AttributeError`` without one)."""
+    @property
+    def maneuvering_state_names(self) -> list[str]:
+        """The state names of the maneuvering form (``AttributeError`` without one)."""
+    @property
+    def input_names(self) -> list[str]:
+        """The input names."""
+    @property
+    def input_units(self) -> list[str]:
+        """The SI units of the inputs."""
+    @property
+    def input_bounds(self) -> list[tuple[float, float]]:
+        """``(min, max)`` of each input (``-inf``/``inf`` where none)."""
+    @property
+    def input_signs(self) -> list[int]:
+        """The sign of the rate a positive value of each input produces (0 where none)."""
+    @property
+    def input_yaw_signs(self) -> list[int]:
+        """The yaw-rate sign of each input that steers by thrust (0 for the others)."""
+    @property
+    def state_roles(self) -> list[str | None]:
+        """The role of each state (``"psi"``, ``"r"``, ``"rudder"``, ...; ``None`` for none)."""
+    @property
+    def input_roles(self) -> list[str | None]:
+        """The role of each input (``"rudder"``, ``"stern_plane"``, ``"shaft"``, ``"X"``...)."""
+    @property
+    def roles(self) -> dict[str, dict[str, int]]:
+        """``{"states": {role: index}, "inputs": {role: index}}`` (first index of each role)."""
+    @property
+    def model_name(self) -> str:
+        """The model's family name in the core registry (``"remus100"``, ``"norrbin"``, ...)."""
+
+# Remus100: euler (12 states, 3 inputs), quaternion (13 states, 3 inputs)
+@final
+class Remus100(Model):
+    """The REMUS 100 AUV (see ``marine_dynamics.models.remus100``); immutable, pickles."""
+
+    def __new__(
+        cls,
+        water_density: float | None = None,
+        gravity: float | None = None,
+        kinematic_viscosity: float | None = None,
+        current_speed: float = 0.0,
+        current_direction: float = 0.0,
+        current_vertical: float = 0.0,
+    ) -> Remus100: ...
+    def speed(self, x: ArrayLike) -> float:
+        """``U = |[u, v, w]|`` (m/s) of a 12- or 13-state ``x``."""
+    def mass_matrix(self) -> _F:
+        """``M = M_RB + M_A``, shape (6, 6)."""
+    def saturate(self, u: ArrayLike) -> _F:
+        """``u`` clipped to the input limits, shape (3,)."""
+    @property
+    def input_limits(self) -> tuple[float, float]:
+        """``(delta_max, n_max)`` (rad, rad/s)."""
+    @property
+    def weight(self) -> float:
+        """``W = B`` (N)."""
+    @property
+    def water_density(self) -> float: ...
+    @property
+    def gravity(self) -> float: ...
+    @property
+    def kinematic_viscosity(self) -> float: ...
+    @property
+    def current(self) -> tuple[float, float, float]:
+        """``(speed, direction, vertical)`` (m/s, rad, m/s)."""
+
+# Remus100Prestero: euler (12 states, 3 inputs), quaternion (13 states, 3 inputs)
+@final
+class Remus100Prestero(Model):
+    """REMUS 100 with Prestero's coefficients (``marine_dynamics.models.remus100_prestero``)."""
+
+    def __new__(
+        cls,
+        gravity: float | None = None,
+        current_speed: float = 0.0,
+        current_direction: float = 0.0,
+        current_vertical: float = 0.0,
+        coefficients: str = "adjusted",
+    ) -> Remus100Prestero: ...
+    def speed(self, x: ArrayLike) -> float: ...
+    def straight_running_speed(self, thrust: float) -> float:
+        """``sqrt(thrust / -X_uu)`` (m/s)."""
+    def mass_matrix(self) -> _F: ...
+    @property
+    def mass_weight_buoyancy(self) -> tuple[float, float, float]: ...
+    @property
+    def gravity(self) -> float: ...
+    @property
+    def current(self) -> tuple[float, float, float]: ...
+
+# NpsAuv: euler (17 states, 5 inputs), quaternion (18 states, 5 inputs)
+@final
+class NpsAuv(Model):
+    """The NPS AUV II (see ``marine_dynamics.models.npsauv``); immutable, pickles."""
+
+    def __new__(
+        cls,
+        water_density: float | None = None,
+        gravity: float | None = None,
+        current_speed: float = 0.0,
+        current_direction: float = 0.0,
+        current_vertical: float = 0.0,
+    ) -> NpsAuv: ...
+    def speed(self, x: ArrayLike) -> float:
+        """``U = |[u, v, w]|`` (m/s)."""
+    def mass_matrix(self) -> _F:
+        """``M = M_RB + M_A``, shape (6, 6)."""
+    def pitch_yaw_input_matrix(self) -> _F:
+        """MSS's ``B_delta``, shape (2, 4)."""
+    def saturate(self, delta: ArrayLike) -> _F:
+        """Actuator values clipped to the limits, shape (5,)."""
+    @property
+    def actuator_limits(self) -> _F:
+        """``[20 deg x 4 (rad), 1500 rpm (rad/s)]``."""
+    @property
+    def actuator_time_constant(self) -> float:
+        """0.1 s."""
+    @property
+    def water_density(self) -> float: ...
+    @property
+    def gravity(self) -> float: ...
+    @property
+    def current(self) -> tuple[float, float, float]:
+        """``(speed, direction, vertical)`` (m/s, rad, m/s)."""
+
+# Torpedo: euler (17 states, 5 inputs), quaternion (18 states, 5 inputs)
+@final
+class Torpedo(Model):
+    """The torpedo AUV with four fins (see ``marine_dynamics.models.torpedo``); pickles."""
+
+    def __new__(
+        cls,
+        water_density: float | None = None,
+        gravity: float | None = None,
+        current_speed: float = 0.0,
+        current_direction: float = 0.0,
+        current_vertical: float = 0.0,
+        fins: ArrayLike | None = None,
+        fin_time_constant: float = 0.1,
+        fin_limit: float | None = None,
+        shaft_time_constant: float = 0.1,
+    ) -> Torpedo: ...
+    def speed(self, x: ArrayLike) -> float:
+        """``U = |[u, v, w]|`` (m/s) of a 17- or 18-state ``x``."""
+    def mass_matrix(self) -> _F:
+        """``M = M_RB + M_A``, shape (6, 6)."""
+    @property
+    def fins(self) -> _F:
+        """Shape (4, 7): ``[area, cl_delta, drag_factor, x, y, z, roll_angle]`` per fin."""
+    @property
+    def fin_servo(self) -> tuple[float, float]:
+        """``(time_constant, limit)`` (s, rad)."""
+    @property
+    def shaft_dynamics(self) -> tuple[float, float]:
+        """``(time_constant, n_max)`` (s, rad/s)."""
+    @property
+    def weight(self) -> float:
+        """``W = B`` (N)."""
+    @property
+    def water_density(self) -> float: ...
+    @property
+    def gravity(self) -> float: ...
+    @property
+    def current(self) -> tuple[float, float, float]:
+        """``(speed, direction, vertical)`` (m/s, rad, m/s)."""
+
+# Otter: euler (14 states, 2 inputs), quaternion (15 states, 2 inputs)
+@final
+class Otter(Model):
+    """The Otter USV (see ``marine_dynamics.models.otter``); immutable, pickles."""
+
+    def __new__(
+        cls,
+        payload_mass: float = 25.0,
+        payload_position: ArrayLike | None = None,
+        water_density: float | None = None,
+        gravity: float | None = None,
+        current_speed: float = 0.0,
+        current_direction: float = 0.0,
+        current_vertical: float = 0.0,
+        propeller_time_constant: float = 0.1,
+    ) -> Otter: ...
+    def speed(self, x: ArrayLike) -> float:
+        """``U = |[u, v, w]|`` (m/s) of a 14- or 15-state ``x``."""
+    def mass_matrix(self) -> _F:
+        """``M = M_RB + M_A``, shape (6, 6)."""
+    def restoring_matrix(self) -> _F:
+        """The linear restoring matrix ``G``, shape (6, 6)."""
+    def input_matrix(self) -> _F:
+        """MSS's ``B_prop``, shape (2, 2)."""
+    @property
+    def propeller_limits(self) -> tuple[float, float]:
+        """``(n_min, n_max)`` (rad/s)."""
+    @property
+    def propeller_time_constant(self) -> float: ...
+    @property
+    def payload_mass(self) -> float: ...
+    @property
+    def payload_position(self) -> _F: ...
+    @property
+    def draft(self) -> float:
+        """Draft ``T`` (m)."""
+    @property
+    def water_density(self) -> float: ...
+    @property
+    def gravity(self) -> float: ...
+    @property
+    def current(self) -> tuple[float, float, float]:
+        """``(speed, direction, vertical)`` (m/s, rad, m/s)."""
+
+# Osv: euler (12 states, 6 inputs), quaternion (13 states, 6 inputs)
+@final
+class Osv(Model):
+    """The offshore supply vessel (see ``marine_dynamics.models.osv``); immutable, pickles."""
+
+    def __new__(
+        cls,
+        water_density: float | None = None,
+        gravity: float | None = None,
+        current_speed: float = 0.0,
+        current_direction: float = 0.0,
+        current_vertical: float = 0.0,
+        *,
+        length: float | None = None,
+        beam: float | None = None,
+        draft: float | None = None,
+        block_coefficient: float | None = None,
+        waterplane_coefficient: float | None = None,
+        lcf: float | None = None,
+        max_speed: float | None = None,
+        r_bg: ArrayLike | None = None,
+        radii_of_gyration: ArrayLike | None = None,
+        added_mass: ArrayLike | None = None,
+        time_constants: ArrayLike | None = None,
+        damping_ratios: ArrayLike | None = None,
+        max_thrust: ArrayLike | None = None,
+        max_shaft_speed: ArrayLike | None = None,
+        thruster_x: ArrayLike | None = None,
+        thruster_y: ArrayLike | None = None,
+    ) -> Osv: ...
+    def speed(self, x: ArrayLike) -> float:
+        """``U = sqrt(u^2 + v^2)`` (m/s)."""
+    def thrust(self, u: ArrayLike) -> _F:
+        """``[X, Y, 0, 0, 0, N]`` (N, N m), shape (6,)."""
+    def mass_matrix(self) -> _F:
+        """``M = M_RB + M_A``, shape (6, 6)."""
+    def damping_matrix(self) -> _F:
+        """``D`` with ``D[0, 0] = 0``, shape (6, 6)."""
+    def restoring_matrix(self) -> _F:
+        """``G``, shape (6, 6)."""
+    @property
+    def mass(self) -> float: ...
+    @property
+    def metacentric_heights(self) -> tuple[float, float]:
+        """``(GM_T, GM_L)`` (m)."""
+    @property
+    def thruster_coefficients(self) -> _F:
+        """``K_i = T_max,i / n_max,i^2``, shape (4,)."""
+    @property
+    def water_density(self) -> float: ...
+    @property
+    def gravity(self) -> float: ...
+    @property
+    def current(self) -> tuple[float, float, float]: ...
+
+# Semisub: euler (12 states, 6 inputs), quaternion (13 states, 6 inputs)
+@final
+class Semisub(Model):
+    """The semi-submersible rig (see ``marine_dynamics.models.semisub``); pickles."""
+
+    def __new__(
+        cls,
+        mss_rig: bool = False,
+        water_density: float | None = None,
+        gravity: float | None = None,
+        current_speed: float = 0.0,
+        current_direction: float = 0.0,
+    ) -> Semisub: ...
+    def mass_matrix(self) -> _F:
+        """``M = M_RB + M_A``, shape (6, 6)."""
+    def rigid_body_mass_matrix(self) -> _F:
+        """``M_RB``, shape (6, 6)."""
+    def added_mass_matrix(self) -> _F:
+        """``M_A``, shape (6, 6)."""
+    def damping_matrix(self) -> _F:
+        """``D``, shape (6, 6)."""
+    def restoring_matrix(self) -> _F:
+        """``G``, shape (6, 6)."""
+    def centers(self) -> tuple[_F, _F]:
+        """``(r_cg, r_cb)`` (m), shapes (3,)."""
+    def metacentric_heights(self) -> tuple[float, float]:
+        """``[GM_T, GM_L]`` (m)."""
+    def natural_periods(self) -> tuple[float, float, float]:
+        """MSS's periods ``(T_heave, T_roll, T_pitch)`` (s)."""
+    def coupled_natural_periods(self) -> tuple[float, float, float]:
+        """Undamped coupled periods ``(T_heave, T_roll, T_pitch)`` (s)."""
+    @property
+    def displaced_volume(self) -> float: ...
+
+# Craft: euler (12 states, 6 inputs), quaternion (13 states, 6 inputs)
+@final
+class Craft(Model):
+    """A marine craft built from its parts: rigid body, added mass, damping, restoring, environment.
+
+    ``M nu_dot + C(nu) nu + D(nu_r) nu_r + g(eta) = tau`` with ``nu_r = nu - nu_c``; SI units.
+    Build it from TOML (:meth:`from_toml`, :meth:`from_toml_str`), a dict (:meth:`from_dict`) or
+    JSON (:meth:`from_json`); unknown fields and invalid values raise ``MarineError`` naming the
+    section and field. Craft objects are immutable, pickle and copy.
+    """
+
+    @staticmethod
+    def from_toml(path: str | os.PathLike[str]) -> Craft:
+        """Read and build a craft from a TOML file."""
+    @staticmethod
+    def from_toml_str(text: str) -> Craft:
+        """Build a craft from TOML text."""
+    @staticmethod
+    def from_json(text: str) -> Craft:
+        """Build a craft from JSON text."""
+    @staticmethod
+    def from_dict(d: dict[str, Any]) -> Craft:
+        """Build a craft from a dict with the structure of the TOML file."""
+    def to_dict(self) -> dict[str, Any]:
+        """The configuration as a dict (``Craft.from_dict(c.to_dict())`` is the same craft)."""
+    def to_json(self) -> str:
+        """The configuration as JSON text."""
+    def to_toml(self) -> str:
+        """The configuration as TOML text."""
+    @property
+    def name(self) -> str | None:
+        """The ``name`` field of the configuration."""
+    def mass_matrix(self) -> _F:
+        """``M = M_RB + M_A``, shape (6, 6) (kg, kg m, kg m^2)."""
+    def mass_matrix_inverse(self) -> _F:
+        """``M^-1``, shape (6, 6), computed once when the craft was built."""
+    def coriolis(self, nu: ArrayLike) -> _F:
+        """``C(nu) = C_RB(nu) + C_A(nu)``, shape (6, 6); skew-symmetric."""
+    def damping(self, nu_r: ArrayLike) -> _F:
+        """``D(nu_r) = D + D_n(nu_r)``, shape (6, 6)."""
+    def restoring(self, eta: ArrayLike) -> _F:
+        """``g(eta)`` (N, N m), shape (6,); ``eta`` of shape (6,) or (7,) (quaternion)."""
+    def kinetic_energy(self, nu: ArrayLike) -> float:
+        """``1/2 nu^T M nu`` (J)."""
+    def acceleration(self, eta: ArrayLike, nu: ArrayLike, tau: ArrayLike) -> _F:
+        """``nu_dot`` (m/s^2, rad/s^2) under the total generalised force ``tau``, with current."""
+    def derivative(self, x: ArrayLike, tau: ArrayLike, t: float = 0.0) -> _F:
+        """``x_dot`` for ``x = [eta; nu]``, shape (12,) (Euler) or (13,) (quaternion)."""
+
+# Dsrv: euler (5 states, 1 inputs)
+@final
+class Dsrv(Model):
+    """The DSRV in the pitch plane (see ``marine_dynamics.models.dsrv``); immutable, pickles."""
+
+    def __new__(cls, cruise_speed: float = 4.11) -> Dsrv: ...
+    def speed(self, x: ArrayLike) -> float:
+        """``U = sqrt(U0^2 + w^2)`` (m/s)."""
+    def mass_matrix(self) -> _F:
+        """The 2x2 mass matrix (non-dimensional)."""
+    @property
+    def cruise_speed(self) -> float: ...
+    @property
+    def input_limit(self) -> float:
+        """30 deg (rad)."""
+
+# Supply: euler (6 states, 3 inputs)
+@final
+class Supply(Model):
+    """The supply vessel DP model (see ``marine_dynamics.models.supply``); pickles."""
+
+    def __new__(cls, current_speed: float = 0.0, current_direction: float = 0.0) -> Supply: ...
+    def speed(self, x: ArrayLike) -> float:
+        """``U = sqrt(u^2 + v^2)`` (m/s)."""
+    def mass_matrix(self) -> _F:
+        """The mass matrix ``M``, shape (3, 3)."""
+    def damping_matrix(self) -> _F:
+        """The damping matrix ``D``, shape (3, 3)."""
+    def linear_system(self, psi: float) -> tuple[_F, _F]:
+        """``(A, B)`` of ``x_dot = A(psi) x + B tau``, shapes (6, 6) and (6, 3)."""
+    @property
+    def length(self) -> float: ...
+    @property
+    def mass(self) -> float: ...
+
+# SupplyPropelled: euler (12 states, 6 inputs)
+@final
+class SupplyPropelled(Model):
+    """The supply vessel with six propellers (see ``marine_dynamics.models.supply_propelled``)."""
+
+    def __new__(
+        cls, current_speed: float = 0.0, current_direction: float = 0.0
+    ) -> SupplyPropelled: ...
+    def thrust(self, n: ArrayLike) -> _F:
+        """``tau = B K (n |n|)`` (N, N, N m) for shaft speeds ``n`` (rad/s)."""
+    def thrust_matrix(self) -> _F:
+        """``B K``, shape (3, 6)."""
+    @property
+    def shaft_limits(self) -> _F: ...
+    @property
+    def vessel(self) -> Supply: ...
+
+# Clarke83: euler (6 states, 2 inputs)
+@final
+class Clarke83(Model):
+    """The Clarke (1983) linear maneuvering model (see ``marine_dynamics.models.clarke83``)."""
+
+    def __new__(
+        cls,
+        length: float,
+        beam: float,
+        draft: float,
+        block_coefficient: float,
+        r66: float,
+        xg: float,
+        t_surge: float | None = None,
+        rudder_area: float | None = None,
+        rudder_lift_slope: float | None = None,
+        rudder_x: float | None = None,
+        water_density: float | None = None,
+    ) -> Clarke83: ...
+    def speed(self, x: ArrayLike) -> float:
+        """``U = sqrt(u^2 + v^2)`` (m/s)."""
+    def mass_matrix(self) -> _F:
+        """The mass matrix ``M``, shape (3, 3)."""
+    def damping_matrix(self, speed: float) -> _F:
+        """``N(U)`` at the speed ``U`` (m/s), shape (3, 3)."""
+    def rudder_force(self, speed: float, delta: float) -> _F:
+        """The rudder force ``[0, Y, N]`` (N, N m) at speed ``U`` (m/s) and rudder angle (rad)."""
+    @property
+    def length(self) -> float: ...
+    @property
+    def mass(self) -> float: ...
+
+# Mariner: euler (7 states, 1 inputs)
+@final
+class Mariner(Model):
+    """The Mariner-class cargo ship (see ``marine_dynamics.models.mariner``); pickles."""
+
+    def __new__(cls, u0: float = 7.7175) -> Mariner: ...
+    def speed(self, x: ArrayLike) -> float:
+        """``U = sqrt(u^2 + v^2)`` (m/s)."""
+    def mass_matrix_prime(self) -> _F:
+        """The non-dimensional mass matrix, shape (3, 3)."""
+    @property
+    def nominal_speed(self) -> float: ...
+    @property
+    def length(self) -> float: ...
+    @property
+    def max_rudder_angle(self) -> float: ...
+    @property
+    def max_rudder_rate(self) -> float: ...
+    @property
+    def rudder_time_constant(self) -> float: ...
+
+# Container: euler (10 states, 2 inputs)
+@final
+class Container(Model):
+    """The Son & Nomoto container ship (see ``marine_dynamics.models.container``); pickles."""
+
+    def __new__(cls, gravity: float | None = None) -> Container: ...
+    def speed(self, x: ArrayLike) -> float:
+        """``U = sqrt(u^2 + v^2)`` (m/s)."""
+    def mass_matrix_prime(self) -> _F:
+        """The non-dimensional sway-roll-yaw mass matrix, shape (3, 3)."""
+    @property
+    def gravity(self) -> float: ...
+    @property
+    def length(self) -> float: ...
+    @property
+    def max_rudder_angle(self) -> float: ...
+    @property
+    def max_rudder_rate(self) -> float: ...
+    @property
+    def max_shaft_speed(self) -> float: ...
+
+# LinearContainer: euler (9 states, 1 inputs)
+@final
+class LinearContainer(Model):
+    """MSS ``Lcontainer`` (see ``marine_dynamics.models.linear_container``); pickles."""
+
+    def __new__(cls, u0: float = 7.0) -> LinearContainer: ...
+    def speed(self, v: float) -> float:
+        """``U = sqrt(U0^2 + v^2)`` (m/s)."""
+    def system_matrices(self) -> tuple[_F, _F, _F]:
+        """``(A_nu, A_eta, b)``: ``nu_dot = A_nu nu + A_eta eta + b delta`` at ``v = 0``."""
+    def prime_matrices(self) -> tuple[_F, _F, _F, _F]:
+        """``(M', N', G', b')`` of MSS Lcontainer."""
+    @property
+    def nominal_speed(self) -> float: ...
+    @property
+    def max_rudder_angle(self) -> float: ...
+    @property
+    def max_rudder_rate(self) -> float: ...
+
+# Tanker: euler (8 states, 2 inputs)
+@final
+class Tanker(Model):
+    """The Van Berlekom & Goddard tanker (see ``marine_dynamics.models.tanker``); pickles."""
+
+    def __new__(cls, water_depth: float = ...) -> Tanker: ...
+    def speed(self, x: ArrayLike) -> float:
+        """``U = sqrt(u^2 + v^2)`` (m/s)."""
+    @property
+    def water_depth(self) -> float: ...
+    @property
+    def depth_parameter(self) -> float:
+        """``z = T / (h - T)`` (0 in deep water)."""
+    @property
+    def length(self) -> float: ...
+    @property
+    def draft(self) -> float: ...
+    @property
+    def max_rudder_angle(self) -> float: ...
+    @property
+    def max_rudder_rate(self) -> float: ...
+    @property
+    def max_shaft_speed(self) -> float: ...
+
+# NavalVessel: euler (8 states, 4 inputs)
+@final
+class NavalVessel(Model):
+    """The naval vessel (see ``marine_dynamics.models.navalvessel``); pickles."""
+
+    def __new__(
+        cls, water_density: float | None = None, gravity: float | None = None
+    ) -> NavalVessel: ...
+    def speed(self, x: ArrayLike) -> float:
+        """``U = sqrt(u^2 + v^2)`` (m/s)."""
+    def mass_matrix(self) -> _F:
+        """The 4x4 mass matrix, order ``[u, v, p, r]``."""
+    @property
+    def mass(self) -> float: ...
+    @property
+    def water_density(self) -> float: ...
+    @property
+    def gravity(self) -> float: ...
+
+# Norrbin: euler (5 states, 1 inputs), maneuvering (7 states, 1 inputs)
+@final
+class Norrbin(Model):
+    """Norrbin's heading model (see ``marine_dynamics.models.frigate``, ``zeefakkel``)."""
+
+    def __new__(
+        cls,
+        k: float,
+        t: float,
+        n1: float,
+        n3: float,
+        speed: float,
+        max_rudder_angle: float,
+        max_rudder_rate: float,
+        rudder_time_constant: float = 1.0,
+    ) -> Norrbin: ...
+    @staticmethod
+    def frigate(speed: float) -> Norrbin: ...
+    @staticmethod
+    def zeefakkel(speed: float) -> Norrbin: ...
+    def acceleration(self, r: float, delta: float, d_r: float = 0.0) -> float:
+        """``r_dot = (K delta + d_r - n3 r^3 - n1 r) / T`` (rad/s^2)."""
+    def rudder_rate(self, delta: float, delta_c: float) -> float:
+        """``delta_dot`` (rad/s) of the rudder servo."""
+    @property
+    def speed(self) -> float: ...
+    @property
+    def gain(self) -> float: ...
+    @property
+    def time_constant(self) -> float: ...
+    @property
+    def norrbin_coefficients(self) -> tuple[float, float]: ...
+    @property
+    def max_rudder_angle(self) -> float: ...
+    @property
+    def max_rudder_rate(self) -> float: ...
+    @property
+    def rudder_time_constant(self) -> float: ...
+    def maneuvering_state(self, x: ArrayLike) -> _F:
+        """``[x, y, psi, r, delta]`` -> ``[x, y, psi, U, 0, r, delta]`` (7 states unchanged)."""
+
+# Every model the Simulator, the trials, trim and linearisation accept.
+_Model = Model
 # </generated: models>
 
 # --- maneuvering.rs --------------------------------------------------------------------------

@@ -32,7 +32,7 @@ def _instances() -> list[md.Model]:
         models.dsrv(),
         models.supply(),
         models.supply_propelled(),
-        models.clarke83(),
+        models.clarke83(100, 20, 10, 0.8, 27, -3),
         models.mariner(),
         models.container(),
         models.linear_container(),
@@ -60,6 +60,10 @@ def _state(m: md.Model, form: str = "euler") -> np.ndarray:
         x[i : i + 4] = q / np.linalg.norm(q)
     if "u" in names:
         x[names.index("u")] = 1.5
+    roles = dict(zip(m.form_state_names("euler"), m.state_roles))
+    for i, name in enumerate(names):
+        if roles.get(name) == "shaft":
+            x[i] = 10.0  # propeller models need n > 0 (rad/s)
     return x
 
 
@@ -111,8 +115,8 @@ def test_names_units_roles_are_consistent(m: md.Model) -> None:
     assert "r" in roles["states"] or m.model_name == "dsrv"
     # the Simulator and the names helper agree with the base class
     sim = md.Simulator(m, 0.1)
-    assert sim.state_names == m.state_names
-    assert sim.input_names == m.input_names
+    assert list(sim.state_names) == m.state_names
+    assert list(sim.input_names) == m.input_names
     assert _native.model_names(m) == (m.state_names, m.input_names)
     for form in m.attitude_forms:
         assert len(m.form_state_names(form)) == md.Simulator(m, 0.1, attitude=form).n_x
@@ -191,12 +195,12 @@ def test_shapes_and_non_finite_values_raise_naming_the_argument(m: md.Model) -> 
 
 
 def test_non_finite_results_raise() -> None:
-    """DSRV with a huge stern-plane command and the propelled supply vessel with NaN shaft
-    speeds used to return inf/NaN silently."""
+    """The DSRV at an absurd heave speed and the propelled supply vessel with NaN shaft speeds
+    used to return inf/NaN silently."""
     dsrv = models.dsrv()
     x = np.array([0.0, 0.0, 0.0, 0.0, 0.0])
-    with pytest.raises(MarineError, match="not finite|finite"):
-        dsrv.derivative(x, [1e308])
+    with pytest.raises(MarineError, match="the derivative is not finite"):
+        dsrv.derivative(x + [0.0, 0.0, 0.0, 0.0, 1e308], [0.1])
     ship = models.supply_propelled()
     with pytest.raises(MarineError, match="u must be finite"):
         ship.derivative(np.zeros(12), np.full(6, np.nan))
