@@ -1,4 +1,4 @@
-"""Generic controllers written against the ``Model`` base class (mirrors ``examples/autopilots.rs``).
+"""Generic controllers against the ``Model`` base class (mirrors ``examples/autopilots.rs``).
 
 1. One PD heading autopilot for any vessel: it finds psi, r, the rudder (or the twin shafts, or
    the yaw moment) from ``model.roles`` and ``model.input_roles``, never from a layout, and turns

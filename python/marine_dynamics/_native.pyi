@@ -5,6 +5,7 @@ from typing import Any, final
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+from typing_extensions import disjoint_base
 
 _F = NDArray[np.float64]
 
@@ -520,6 +521,7 @@ def modal_from_mdg(m: ArrayLike, d: ArrayLike, g: ArrayLike) -> tuple[_F, _F, _F
 # --- models (crates/marine-py/src/model.rs, models/) -----------------------------------------
 # <generated: models> (python/tools/gen_stubs.py; edit the model table, not this block)
 
+@disjoint_base
 class Model:
     """The base class of every model: ``x_dot = f(t, x, u)`` with names, units, roles and limits.
 
@@ -1228,7 +1230,6 @@ def imo_check(
     stopping_lengths: float = 15.0,
 ) -> dict[str, Any]: ...
 def imo_zigzag10_limits(l_over_v: float) -> tuple[float, float]: ...
-
 
 # --- issue 14a: geodetic, QUEST, general quaternion product, small helpers ---------------------
 def geodetic_llh_to_ecef(l: float, mu: float, h: float) -> tuple[float, float, float]: ...

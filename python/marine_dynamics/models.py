@@ -4,9 +4,9 @@ Each builder returns a native, immutable model object, a subclass of :class:`Mod
 base class: ``derivative(x, u, t=0)``, ``state_names``/``state_units``,
 ``input_names``/``input_units``, ``roles``, ``input_bounds``, ``input_signs``, pickling); pass
 it to :class:`~marine_dynamics.Simulator` in place of a :class:`~marine_dynamics.Craft` (also a
-``Model``). The classes themselves are here too (:data:`ALL` lists them). States follow the project convention ``x = [eta; nu]``
-(12 numbers with Euler angles, 13 with a unit quaternion ``[eta, eps1, eps2, eps3]`` at
-index 3); inputs are actuator commands in SI units.
+``Model``). The classes themselves are here too (:data:`ALL` lists them). States follow the
+project convention ``x = [eta; nu]`` (12 numbers with Euler angles, 13 with a unit quaternion
+``[eta, eps1, eps2, eps3]`` at index 3); inputs are actuator commands in SI units.
 """
 
 from __future__ import annotations

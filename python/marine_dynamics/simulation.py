@@ -14,7 +14,7 @@ from __future__ import annotations
 import importlib
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Union
+from typing import Any
 
 import numpy as np
 
@@ -86,28 +86,10 @@ class Trajectory:
         )
 
 
-# Every model class the Simulator accepts, one per line (crates/marine-py/src/models/mod.rs).
-Model = Union[
-    _native.Craft,
-    _native.Remus100,
-    _native.NpsAuv,
-    _native.Dsrv,
-    _native.Osv,
-    _native.Remus100Prestero,
-    _native.Otter,
-    _native.Torpedo,
-    _native.Mariner,
-    _native.Container,
-    _native.LinearContainer,
-    _native.Tanker,
-    _native.NavalVessel,
-    _native.Norrbin,
-    _native.Supply,
-    _native.SupplyPropelled,
-    _native.Semisub,
-    _native.Clarke83,
-]
-"""What a :class:`Simulator` can simulate: a craft or a model of :mod:`marine_dynamics.models`."""
+# Every model the Simulator accepts: the native base class of every model and of Craft.
+Model = _native.Model
+"""What a :class:`Simulator` can simulate: any :class:`marine_dynamics.Model` (a craft or a model
+of :mod:`marine_dynamics.models`)."""
 
 
 class Simulator:

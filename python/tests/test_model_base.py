@@ -198,9 +198,8 @@ def test_non_finite_results_raise() -> None:
     """The DSRV at an absurd heave speed and the propelled supply vessel with NaN shaft speeds
     used to return inf/NaN silently."""
     dsrv = models.dsrv()
-    x = np.array([0.0, 0.0, 0.0, 0.0, 0.0])
     with pytest.raises(MarineError, match="the derivative is not finite"):
-        dsrv.derivative(x + [0.0, 0.0, 0.0, 0.0, 1e308], [0.1])
+        dsrv.derivative([0.0, 0.0, 0.0, 0.0, 1e308], [0.1])
     ship = models.supply_propelled()
     with pytest.raises(MarineError, match="u must be finite"):
         ship.derivative(np.zeros(12), np.full(6, np.nan))

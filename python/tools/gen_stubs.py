@@ -31,6 +31,7 @@ def generate() -> str:
         name = row["class"]
         out.append("")
         if name == "Model":
+            out.append("@disjoint_base")  # a native base: no layout shared with other bases
             out.append("class Model:")
         else:
             forms = ", ".join(f"{f} ({nx} states, {nu} inputs)" for f, nx, nu in row["forms"])
