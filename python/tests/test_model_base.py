@@ -205,6 +205,44 @@ def test_non_finite_results_raise() -> None:
         ship.derivative(np.zeros(12), np.full(6, np.nan))
 
 
+@pytest.mark.parametrize("m", INSTANCES, ids=IDS)
+def test_vessel_terms_add_up_to_the_derivative(m: md.Model) -> None:
+    """``M nu_dot = net`` of the force terms equals the derivative's ``nu_dot`` in every 6-DOF
+    form (with the current of the REMUS 100); lower-DOF models have no such split."""
+    if "quaternion" not in m.attitude_forms:
+        with pytest.raises(MarineError, match="vessel_terms needs a 6-DOF"):
+            m.vessel_terms(_state(m), _input(m))
+        return
+    for form in ("euler", "quaternion"):
+        x, u = _state(m, form), _input(m)
+        if isinstance(m, md.Craft):
+            u = np.array([10.0, 1.0, 0.5, 0.1, 0.2, 0.3])
+        terms = m.vessel_terms(x, u)
+        net = terms["actuator"] + terms["current_inertia"]
+        net = net - terms["coriolis"] - terms["damping"] - terms["restoring"]
+        np.testing.assert_allclose(net, terms["net"], rtol=1e-13, atol=1e-12)
+        np.testing.assert_allclose(
+            terms["inverse_mass_matrix"] @ terms["mass_matrix"], np.eye(6), atol=1e-9
+        )
+        k = 6 if form == "euler" else 7
+        nu_dot = m.derivative(x, u)[k : k + 6]
+        np.testing.assert_allclose(
+            terms["inverse_mass_matrix"] @ terms["net"], nu_dot, rtol=1e-9, atol=1e-12
+        )
+
+
+def test_feedback_linearisation_from_the_vessel_terms() -> None:
+    """The textbook law ``tau = M a + C + D + g - tau_c`` from ``vessel_terms`` gives the wanted
+    acceleration exactly (a force-driven craft: ``u = tau``)."""
+    craft = md.Craft.from_toml(EXAMPLES / "auv.toml")
+    x = _state(craft)
+    wanted = np.array([0.1, -0.05, 0.02, 0.0, 0.01, 0.03])
+    terms = craft.vessel_terms(x, np.zeros(6))
+    lhs = terms["coriolis"] + terms["damping"] + terms["restoring"] - terms["current_inertia"]
+    tau = terms["mass_matrix"] @ wanted + lhs
+    np.testing.assert_allclose(craft.derivative(x, tau)[6:12], wanted, atol=1e-10)
+
+
 def test_models_keeps_the_builders_and_lists_the_classes() -> None:
     assert models.Remus100 is _native.Remus100
     assert models.Model is md.Model is _native.Model

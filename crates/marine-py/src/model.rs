@@ -9,15 +9,18 @@
 
 use std::sync::Arc;
 
-use marine_core::model::{DynModel, Role, Signature};
+use marine_core::model::{DynModel, Role, Signature, Vessel, body_from_state};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 
-use crate::convert::{IntoPy, array, marine_err, shape_text};
+use crate::convert::{IntoPy, array, marine_err, shape_text, to_py1, to_py2};
 
 /// A core model erased with run-time sizes, shared between the `Model` and its runs.
 pub type Core = Arc<dyn DynModel + Send + Sync>;
+
+/// The 6-DOF vessel behind a model's forms, for `Model.vessel_terms`.
+pub type SharedVessel = Arc<dyn Vessel<f64> + Send + Sync>;
 
 /// One attitude form of a model: its name and the erased core model.
 pub struct Form {
@@ -36,6 +39,7 @@ pub struct Model {
     args: Py<PyTuple>,
     kwargs: Option<Py<PyDict>>,
     ctor: Option<&'static str>,
+    vessel: Option<SharedVessel>,
 }
 
 /// The name of a role in `Model.roles` and `Model.state_roles` / `input_roles` (`None` for
@@ -70,7 +74,7 @@ fn role_name(role: Role) -> Option<&'static str> {
 impl Model {
     /// A model named `class` with the forms `forms` (the first is the default), its `repr`
     /// text and the arguments `type(self)(*args, **kwargs)` (or `type(self).<ctor>(*args)`)
-    /// that rebuild it.
+    /// that rebuild it; `vessel` is the 6-DOF vessel of the forms, if the model is one.
     pub fn new(
         class: &'static str,
         forms: Vec<Form>,
@@ -78,6 +82,7 @@ impl Model {
         args: Bound<'_, PyTuple>,
         kwargs: Option<Bound<'_, PyDict>>,
         ctor: Option<&'static str>,
+        vessel: Option<SharedVessel>,
     ) -> Self {
         debug_assert!(!forms.is_empty());
         Self {
@@ -87,7 +92,49 @@ impl Model {
             args: args.unbind(),
             kwargs: kwargs.map(Bound::unbind),
             ctor,
+            vessel,
         }
+    }
+
+    /// The form of a state `x`, picked by its length, and `x`, `u` as checked, finite slices.
+    fn checked(
+        &self,
+        x: &Bound<'_, PyAny>,
+        u: &Bound<'_, PyAny>,
+        t: f64,
+    ) -> PyResult<(&Form, Vec<f64>, Vec<f64>)> {
+        let (xs, xd) = array(x, "x")?;
+        let form = self
+            .forms
+            .iter()
+            .find(|f| xs == [f.model.n_x()])
+            .ok_or_else(|| {
+                marine_err(format!(
+                    "x must have shape {}, got {}",
+                    self.shapes(),
+                    shape_text(&xs)
+                ))
+            })?;
+        let (us, ud) = array(u, "u")?;
+        if us != [form.model.n_u()] {
+            return Err(marine_err(format!(
+                "u must have shape ({},), got {}",
+                form.model.n_u(),
+                shape_text(&us)
+            )));
+        }
+        for (name, v) in [("x", &xd), ("u", &ud)] {
+            if let Some(i) = v.iter().position(|z| !z.is_finite()) {
+                return Err(marine_err(format!(
+                    "{name} must be finite, got {} at index {i}",
+                    v[i]
+                )));
+            }
+        }
+        if !t.is_finite() {
+            return Err(marine_err(format!("t must be finite, got {t}")));
+        }
+        Ok((form, xd, ud))
     }
 
     /// The erased model of the form named `attitude`.
@@ -158,47 +205,64 @@ impl Model {
         u: &Bound<'py, PyAny>,
         t: f64,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let (xs, xd) = array(x, "x")?;
-        let form = self
-            .forms
-            .iter()
-            .find(|f| xs == [f.model.n_x()])
-            .ok_or_else(|| {
-                marine_err(format!(
-                    "x must have shape {}, got {}",
-                    self.shapes(),
-                    shape_text(&xs)
-                ))
-            })?;
+        let (form, xd, ud) = self.checked(x, u, t)?;
         let m = &form.model;
-        let (us, ud) = array(u, "u")?;
-        if us != [m.n_u()] {
-            return Err(marine_err(format!(
-                "u must have shape ({},), got {}",
-                m.n_u(),
-                shape_text(&us)
-            )));
-        }
-        for (name, v) in [("x", &xd), ("u", &ud)] {
-            if let Some(i) = v.iter().position(|z| !z.is_finite()) {
-                return Err(marine_err(format!(
-                    "{name} must be finite, got {} at index {i}",
-                    v[i]
-                )));
-            }
-        }
-        if !t.is_finite() {
-            return Err(marine_err(format!("t must be finite, got {t}")));
-        }
         let mut xdot = vec![0.0; m.n_x()];
         m.derivative_into(t, &xd, &ud, None, &mut xdot).py()?;
         if let Some(i) = xdot.iter().position(|z| !z.is_finite()) {
             return Err(marine_err(format!(
-                "the derivative is not finite at index {i} for these x and u (u out of the \
-                 model's range?)"
+                "the derivative is not finite at index {i} for these finite x and u (a value far \
+                 outside the model's range overflows)"
             )));
         }
         Ok(PyArray1::from_vec(py, xdot))
+    }
+
+    /// The terms of `M nu_dot + C + D + g = tau + tau_c` of a 6-DOF model at `(t, x, u)`, in
+    /// `{b}` about the CO: `mass_matrix` and `inverse_mass_matrix` (6, 6), and the force vectors
+    /// (6,) (N, N m) `coriolis`, `damping`, `restoring` (left-hand side), `actuator`,
+    /// `current_inertia` (right-hand side) and `net = M nu_dot`. `MarineError` for a model
+    /// without six degrees of freedom.
+    #[pyo3(signature = (x, u, t = 0.0))]
+    fn vessel_terms<'py>(
+        &self,
+        py: Python<'py>,
+        x: &Bound<'py, PyAny>,
+        u: &Bound<'py, PyAny>,
+        t: f64,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let vessel = self.vessel.as_ref().ok_or_else(|| {
+            marine_err(format!(
+                "vessel_terms needs a 6-DOF vessel model; {} has no M, C, D, g split",
+                self.class
+            ))
+        })?;
+        let (form, xd, ud) = self.checked(x, u, t)?;
+        let attitude = form.model.signature().attitude.ok_or_else(|| {
+            marine_err(format!(
+                "the {} form of {} is not a 6-DOF form",
+                form.name, self.class
+            ))
+        })?;
+        let current = vessel.current_at(t);
+        let body = body_from_state(attitude, t, &xd, &current).py()?;
+        let f = vessel.forces(&body, &ud).py()?;
+        let d = PyDict::new(py);
+        d.set_item("mass_matrix", to_py2(py, &vessel.mass_matrix()))?;
+        d.set_item(
+            "inverse_mass_matrix",
+            to_py2(py, &vessel.inverse_mass_matrix()),
+        )?;
+        d.set_item("coriolis", to_py1(py, &f.coriolis))?;
+        d.set_item("damping", to_py1(py, &f.damping))?;
+        d.set_item("restoring", to_py1(py, &f.restoring))?;
+        d.set_item("actuator", to_py1(py, &f.actuator))?;
+        d.set_item("current_inertia", to_py1(py, &f.current_inertia))?;
+        d.set_item(
+            "net",
+            to_py1(py, &f.net(&marine_core::nalgebra::Vector6::zeros())),
+        )?;
+        Ok(d)
     }
 
     /// The number of states of the default form.
@@ -387,6 +451,9 @@ pub const STUB: &str = r#"
 
     def derivative(self, x: ArrayLike, u: ArrayLike, t: float = 0.0) -> _F:
         """``x_dot = f(t, x, u)``; the attitude form is picked by ``len(x)``; every value finite."""
+    def vessel_terms(self, x: ArrayLike, u: ArrayLike, t: float = 0.0) -> dict[str, _F]:
+        """``M``, ``M^-1`` and the force terms (``coriolis``, ``damping``, ``restoring``,
+        ``actuator``, ``current_inertia``, ``net = M nu_dot``) of a 6-DOF model at ``(t, x, u)``."""
     @property
     def n_x(self) -> int:
         """The number of states of the default (first) form."""

@@ -46,8 +46,8 @@ pub trait DynModel {
     ) -> Result<()>;
 
     /// Whether [`DynModel::linearize`] and the Jacobians of [`DynModel::trim`] are exact (dual
-    /// numbers, a model erased with [`erase_exact`]) rather than unavailable or central
-    /// differences.
+    /// numbers: a model erased with `erase_exact`, feature `linearize`) rather than unavailable
+    /// or central differences.
     fn exact_jacobians(&self) -> bool {
         false
     }
@@ -57,7 +57,7 @@ pub trait DynModel {
     ///
     /// # Errors
     /// [`Error::Shape`] for slices of the wrong length; [`Error::Unsupported`] for a model that
-    /// has no exact linearisation (the default; a model erased with [`erase_exact`] has one);
+    /// has no exact linearisation (the default; a model erased with `erase_exact` has one);
     /// what the model reports.
     fn linearize(&self, x0: &[f64], u0: &[f64]) -> Result<DynLinear> {
         let _ = (x0, u0);
@@ -304,7 +304,7 @@ struct Exact<M, const NX: usize, const NU: usize> {
     linearize: LinearizeFn<M, NX, NU>,
 }
 
-/// A fixed-size [`Model`] behind [`DynModel`] (see [`erase`] and [`erase_exact`]).
+/// A fixed-size [`Model`] behind [`DynModel`] (see [`erase`] and `erase_exact`).
 struct Erased<M, const NX: usize, const NU: usize>(M, Option<Exact<M, NX, NU>>);
 
 fn to_array<const N: usize>(name: &'static str, v: &[bool]) -> Result<[bool; N]> {

@@ -77,11 +77,19 @@ pub struct RowInfo {
     pub stub: &'static str,
 }
 
-/// The model table: one row per Python model class, `Class => module: [form(n_x, n_u), …]`.
+/// The model table: one row per Python model class,
+/// `Class => module [vessel]: [form(n_x, n_u), …]` (`vessel`: a 6-DOF `Vessel`, which gives
+/// `Model.vessel_terms`).
 /// It generates each class's `init` (the base `Model` with its forms), the registration, and
 /// `_model_table()` (read by `python/tools/gen_stubs.py`).
 macro_rules! model_table {
-    ($($class:ident => $module:ident : [$($form:ident ($nx:literal, $nu:literal)),+ $(,)?]),+ $(,)?) => {
+    (@vessel $m:expr, vessel) => {
+        Some(Arc::new($m.clone()) as crate::model::SharedVessel)
+    };
+    (@vessel $m:expr,) => {
+        None
+    };
+    ($($class:ident => $module:ident $($vessel:ident)? : [$($form:ident ($nx:literal, $nu:literal)),+ $(,)?]),+ $(,)?) => {
         $(
             impl $module::$class {
                 /// The instance with its base `Model` (every form erased).
@@ -98,6 +106,7 @@ macro_rules! model_table {
                         args,
                         kwargs,
                         <Self as Row>::CTOR,
+                        model_table!(@vessel self.model, $($vessel)?),
                     );
                     Ok(pyo3::PyClassInitializer::from(base).add_subclass(self))
                 }
@@ -123,14 +132,14 @@ macro_rules! model_table {
 }
 
 model_table! {
-    Remus100 => remus100: [euler(12, 3), quaternion(13, 3)],
-    Remus100Prestero => remus100_prestero: [euler(12, 3), quaternion(13, 3)],
-    NpsAuv => npsauv: [euler(17, 5), quaternion(18, 5)],
-    Torpedo => torpedo: [euler(17, 5), quaternion(18, 5)],
-    Otter => otter: [euler(14, 2), quaternion(15, 2)],
-    Osv => osv: [euler(12, 6), quaternion(13, 6)],
-    Semisub => semisub: [euler(12, 6), quaternion(13, 6)],
-    Craft => craft: [euler(12, 6), quaternion(13, 6)],
+    Remus100 => remus100 vessel: [euler(12, 3), quaternion(13, 3)],
+    Remus100Prestero => remus100_prestero vessel: [euler(12, 3), quaternion(13, 3)],
+    NpsAuv => npsauv vessel: [euler(17, 5), quaternion(18, 5)],
+    Torpedo => torpedo vessel: [euler(17, 5), quaternion(18, 5)],
+    Otter => otter vessel: [euler(14, 2), quaternion(15, 2)],
+    Osv => osv vessel: [euler(12, 6), quaternion(13, 6)],
+    Semisub => semisub vessel: [euler(12, 6), quaternion(13, 6)],
+    Craft => craft vessel: [euler(12, 6), quaternion(13, 6)],
     Dsrv => dsrv: [euler(5, 1)],
     Supply => supply: [euler(6, 3)],
     SupplyPropelled => supply: [euler(12, 6)],
