@@ -453,7 +453,7 @@ where
 /// use marine_core::models::mariner::Mariner;
 ///
 /// let ship = erase_exact::<_, 7, 1>(Mariner::new(7.7175).unwrap());
-/// let lin = ship.linearize(&[0.0; 7], &[0.0]).unwrap();
+/// let lin = ship.linearize(&[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0], &[0.0]).unwrap();
 /// assert_eq!((lin.a.nrows(), lin.b.ncols(), lin.e.ncols()), (7, 1, 3));
 /// assert!(ship.exact_jacobians());
 /// ```
