@@ -532,6 +532,9 @@ class Model:
 
     def derivative(self, x: ArrayLike, u: ArrayLike, t: float = 0.0) -> _F:
         """``x_dot = f(t, x, u)``; the attitude form is picked by ``len(x)``; every value finite."""
+    def vessel_terms(self, x: ArrayLike, u: ArrayLike, t: float = 0.0) -> dict[str, _F]:
+        """``M``, ``M^-1`` and the force terms (``coriolis``, ``damping``, ``restoring``,
+        ``actuator``, ``current_inertia``, ``net = M nu_dot``) of a 6-DOF model at ``(t, x, u)``."""
     @property
     def n_x(self) -> int:
         """The number of states of the default (first) form."""
