@@ -535,3 +535,82 @@ impl<V: Vessel<f64>> DynModel for VesselModel<V> {
         vessel_derivative_into(&self.vessel, self.form, t, x, u, w.unwrap_or(&zero), xdot)
     }
 }
+
+#[cfg(all(test, feature = "linearize"))]
+mod tests {
+    use super::*;
+    use crate::Environment;
+    use crate::linearization::Linearize;
+    use crate::models::remus100::Remus100;
+    use crate::trim::{TrimProblem, trim_exact};
+
+    /// The erased linearisation and trim are the fixed-size ones, with run-time sizes.
+    #[test]
+    fn erased_linearize_and_trim_match_the_fixed_size_ones() {
+        let auv = Remus100::new(Environment::default()).unwrap();
+        let erased = erase_exact::<_, 12, 3>(auv.clone());
+        let plain = erase::<_, 12, 3>(auv.clone());
+        assert!(erased.exact_jacobians() && !plain.exact_jacobians());
+        let mut x = SVector::<f64, 12>::zeros();
+        x[6] = 1.5;
+        x[11] = 0.02;
+        let u = nalgebra::Vector3::new(0.05, -0.02, 120.0);
+        let fixed = Linearize::<12, 3>::linearize(&auv, &x, &u).unwrap();
+        let dynl = erased.linearize(x.as_slice(), u.as_slice()).unwrap();
+        assert_eq!(dynl.a.as_slice(), fixed.a.as_slice());
+        assert_eq!(dynl.b.as_slice(), fixed.b.as_slice());
+        assert_eq!(dynl.e.as_slice(), fixed.e.as_slice());
+        assert_eq!(dynl.f0.as_slice(), fixed.f0.as_slice());
+        assert!(matches!(
+            plain.linearize(x.as_slice(), u.as_slice()),
+            Err(Error::Unsupported { .. })
+        ));
+        assert!(matches!(
+            erased.linearize(&x.as_slice()[..11], u.as_slice()),
+            Err(Error::Shape { name: "x0", .. })
+        ));
+
+        // Level flight at 1.5 m/s: free surge, pitch, heave and the shaft and stern plane.
+        let mut free_states = [false; 12];
+        for i in [4, 6, 8] {
+            free_states[i] = true;
+        }
+        let free_inputs = [false, true, true];
+        let mut constrained = [false; 12];
+        for i in [2, 4, 6, 7, 8, 9, 10, 11] {
+            constrained[i] = true;
+        }
+        let target = [0.0; 12];
+        let spec = DynTrimSpec {
+            free_states: &free_states,
+            free_inputs: &free_inputs,
+            constrained: &constrained,
+            target: &target,
+            tolerance: 1e-10,
+            max_iterations: 100,
+        };
+        let mut x0 = SVector::<f64, 12>::zeros();
+        x0[6] = 1.5;
+        let u0 = nalgebra::Vector3::new(0.0, 0.0, 120.0);
+        let problem = TrimProblem::new(free_states, free_inputs, constrained).unwrap();
+        let fixed = trim_exact(&auv, &x0, &u0, &problem).unwrap();
+        let t = erased.trim(x0.as_slice(), u0.as_slice(), &spec).unwrap();
+        assert!(t.exact);
+        assert_eq!(t.x.as_slice(), fixed.x.as_slice());
+        assert_eq!(t.u.as_slice(), fixed.u.as_slice());
+        assert_eq!(t.iterations, fixed.iterations);
+        let p = plain.trim(x0.as_slice(), u0.as_slice(), &spec).unwrap();
+        assert!(!p.exact && p.residual <= 1e-10);
+        let short = DynTrimSpec {
+            free_inputs: &[true],
+            ..spec
+        };
+        assert!(matches!(
+            erased.trim(x0.as_slice(), u0.as_slice(), &short),
+            Err(Error::Shape {
+                name: "free_inputs",
+                ..
+            })
+        ));
+    }
+}
