@@ -88,6 +88,17 @@ def test_table_lists_every_class_once() -> None:
         assert cls.__module__ == "marine_dynamics._native"
 
 
+def test_the_base_class_is_subclassable_and_the_models_are_final() -> None:
+    class Mine(md.Model):
+        pass
+
+    assert issubclass(Mine, md.Model)
+    with pytest.raises(TypeError):
+        Mine()  # no constructor: a Model holds a core model
+    with pytest.raises(TypeError):
+        type("MoreRemus", (models.Remus100,), {})
+
+
 @pytest.mark.parametrize("m", INSTANCES, ids=IDS)
 def test_every_model_is_a_model(m: md.Model) -> None:
     assert isinstance(m, md.Model)
