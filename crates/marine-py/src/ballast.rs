@@ -12,7 +12,7 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::convert::{Count, IntoPy, Real, array, marine_err, matrix, shape_text, vector};
+use crate::convert::{CountArg, IntoPy, RealArg, array, marine_err, matrix, shape_text, vector};
 use crate::hydrostatics::environment;
 
 /// An `(n, k)` array as a dynamic matrix (row-major input), finite.
@@ -98,9 +98,11 @@ pub fn ballast_pretrim<'py>(
     max_volumes: &Bound<'py, PyAny>,
     g_r: &Bound<'py, PyAny>,
     eta_d: &Bound<'py, PyAny>,
-    water_density: Option<f64>,
-    gravity: Option<f64>,
+    water_density: Option<RealArg>,
+    gravity: Option<RealArg>,
 ) -> PyResult<(Bound<'py, PyArray1<f64>>, bool)> {
+    let water_density = RealArg::opt(water_density, "water_density")?;
+    let gravity = RealArg::opt(gravity, "gravity")?;
     let env = environment(water_density, gravity, None)?;
     let pos = table(positions, "positions", 3)?;
     let n = pos.nrows();
@@ -119,9 +121,11 @@ pub fn ballast_force<'py>(
     py: Python<'py>,
     positions: &Bound<'py, PyAny>,
     volumes: &Bound<'py, PyAny>,
-    water_density: Option<f64>,
-    gravity: Option<f64>,
+    water_density: Option<RealArg>,
+    gravity: Option<RealArg>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let water_density = RealArg::opt(water_density, "water_density")?;
+    let gravity = RealArg::opt(gravity, "gravity")?;
     let env = environment(water_density, gravity, None)?;
     let pos = table(positions, "positions", 3)?;
     let n = pos.nrows();
@@ -224,7 +228,7 @@ macro_rules! by_pumps {
 #[pyfunction]
 #[pyo3(signature = (
     positions, areas, max_volumes, pumps, flow_matrix, g_r, gains, volumes0, eta_d,
-    w_r = None, dt = Real(1.0), steps = Count(1000), tol = Real(1e-6), flows0 = None, water_density = None,
+    w_r = None, dt = RealArg::val(1.0), steps = CountArg::Value(1000), tol = RealArg::val(1e-6), flows0 = None, water_density = None,
     gravity = None
 ),
     text_signature = "(positions, areas, max_volumes, pumps, flow_matrix, g_r, gains, volumes0, eta_d, w_r=None, dt=1.0, steps=1000, tol=1e-06, flows0=None, water_density=None, gravity=None)"
@@ -242,15 +246,17 @@ pub fn ballast_simulate<'py>(
     volumes0: &Bound<'py, PyAny>,
     eta_d: &Bound<'py, PyAny>,
     w_r: Option<&Bound<'py, PyAny>>,
-    dt: Real,
-    steps: Count,
-    tol: Real,
+    dt: RealArg,
+    steps: CountArg<'py>,
+    tol: RealArg,
     flows0: Option<&Bound<'py, PyAny>>,
-    water_density: Option<f64>,
-    gravity: Option<f64>,
+    water_density: Option<RealArg>,
+    gravity: Option<RealArg>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let (dt, tol) = (dt.0, tol.0);
-    let steps = steps.at_most("steps", MAX_STEPS)?;
+    let water_density = RealArg::opt(water_density, "water_density")?;
+    let gravity = RealArg::opt(gravity, "gravity")?;
+    let (dt, tol) = (dt.get("dt")?, tol.get("tol")?);
+    let steps = steps.get("steps", MAX_STEPS)?;
     let env = environment(water_density, gravity, None)?;
     let pos = table(positions, "positions", 3)?;
     let n = pos.nrows();
@@ -261,6 +267,12 @@ pub fn ballast_simulate<'py>(
         return Err(marine_err(format!(
             "flow_matrix must have shape ({n}, {m}), got {}",
             shape_text(&ls)
+        )));
+    }
+    if let Some(i) = ld.iter().position(|v| !v.is_finite()) {
+        return Err(marine_err(format!(
+            "flow_matrix must be finite, got {} at flat index {i}",
+            ld[i]
         )));
     }
     let l = DMatrix::from_row_slice(n, m, &ld);

@@ -407,3 +407,144 @@ pub fn finite_result<'a>(
         )))
     }
 }
+
+/// A real scalar parameter whose errors name the argument in the message itself.
+///
+/// It extracts like [`Real`] but never fails during argument parsing: the outcome is kept and
+/// [`RealArg::get`] (finite values) or [`RealArg::get_any`] (infinities and NaN allowed) reports
+/// a wrong type as `TypeError("mass must be a real number (int or float), got bool")`, an integer
+/// beyond the `f64` range as `MarineError` naming the argument (never `OverflowError`), and any
+/// other exception raised while converting (`KeyboardInterrupt` in `__float__`) unchanged.
+#[derive(Debug)]
+pub struct RealArg(RealOutcome);
+
+#[derive(Debug)]
+enum RealOutcome {
+    Value(f64),
+    /// A wrong type: the message after the argument name.
+    Type(String),
+    /// A `MarineError` (an integer out of range): the message after the argument name.
+    Range(String),
+    /// Any other exception, re-raised unchanged.
+    Other(PyErr),
+}
+
+impl<'a, 'py> FromPyObject<'a, 'py> for RealArg {
+    type Error = PyErr;
+
+    fn extract(obj: Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
+        let py = obj.py();
+        if obj.is_instance_of::<PyInt>() && !obj.is_instance_of::<PyBool>() {
+            // `Real` maps every failure of an `int` to a range error; here only an overflow is
+            // one (an `int` subclass whose `__float__` raises keeps its exception).
+            return Ok(RealArg(match obj.extract::<f64>() {
+                Ok(v) => RealOutcome::Value(v),
+                Err(e) if e.is_instance_of::<pyo3::exceptions::PyOverflowError>(py) => {
+                    RealOutcome::Range(format!(
+                        "must be within the float64 range, got the integer {}",
+                        obj.str().map(|s| s.to_string()).unwrap_or_default()
+                    ))
+                }
+                Err(e) => RealOutcome::Other(e),
+            }));
+        }
+        Ok(RealArg(match obj.extract::<Real>() {
+            Ok(Real(v)) => RealOutcome::Value(v),
+            Err(e) => {
+                let msg = e.value(py).str().map(|s| s.to_string()).unwrap_or_default();
+                if e.get_type(py)
+                    .is(pyo3::exceptions::PyTypeError::type_object(py))
+                {
+                    RealOutcome::Type(msg)
+                } else if e.get_type(py).is(MarineError::type_object(py)) {
+                    RealOutcome::Range(
+                        msg.strip_prefix("a real number ")
+                            .map_or(msg.clone(), str::to_string),
+                    )
+                } else {
+                    RealOutcome::Other(e)
+                }
+            }
+        }))
+    }
+}
+
+impl RealArg {
+    /// A default value (for a `#[pyo3(signature = (x = RealArg::val(0.0)))]`).
+    pub const fn val(v: f64) -> Self {
+        RealArg(RealOutcome::Value(v))
+    }
+
+    /// The value, which may be infinite or NaN; a wrong type or range names `name`.
+    pub fn get_any(self, name: &str) -> PyResult<f64> {
+        match self.0 {
+            RealOutcome::Value(v) => Ok(v),
+            RealOutcome::Type(m) => Err(pyo3::exceptions::PyTypeError::new_err(format!(
+                "{name} {m}"
+            ))),
+            RealOutcome::Range(m) => Err(marine_err(format!("{name} {m}"))),
+            RealOutcome::Other(e) => Err(e),
+        }
+    }
+
+    /// The value, finite; otherwise `MarineError` (or `TypeError`) naming `name`.
+    pub fn get(self, name: &str) -> PyResult<f64> {
+        scalar(self.get_any(name)?, name)
+    }
+
+    /// [`RealArg::get`] of an optional argument (`None` stays `None`).
+    pub fn opt(arg: Option<Self>, name: &str) -> PyResult<Option<f64>> {
+        arg.map(|a| a.get(name)).transpose()
+    }
+}
+
+/// A count parameter whose errors name the argument in the message itself (see [`count`]):
+/// the object is kept and checked by [`CountArg::get`].
+#[derive(Debug)]
+pub enum CountArg<'py> {
+    /// A default value (from the signature).
+    Value(usize),
+    /// The object passed.
+    Object(Bound<'py, PyAny>),
+}
+
+impl<'a, 'py> FromPyObject<'a, 'py> for CountArg<'py> {
+    type Error = PyErr;
+
+    fn extract(obj: Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
+        Ok(CountArg::Object(obj.to_owned()))
+    }
+}
+
+impl CountArg<'_> {
+    /// The count in `[0, max]`, else `MarineError` (a bool or non-integer: `TypeError`) naming
+    /// `name`.
+    pub fn get(&self, name: &str, max: usize) -> PyResult<usize> {
+        match self {
+            CountArg::Value(n) => Count(*n).at_most(name, max),
+            CountArg::Object(obj) => count(obj, name, max),
+        }
+    }
+}
+
+/// [`to_py1`] after the boundary check [`finite_result`] of `function` with `inputs`.
+pub fn to_py1_finite<'py, const N: usize>(
+    py: Python<'py>,
+    v: &SVector<f64, N>,
+    function: &str,
+    inputs: &str,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    finite_result(v.iter(), function, inputs)?;
+    Ok(to_py1(py, v))
+}
+
+/// [`to_py2`] after the boundary check [`finite_result`] of `function` with `inputs`.
+pub fn to_py2_finite<'py, const R: usize, const C: usize>(
+    py: Python<'py>,
+    m: &SMatrix<f64, R, C>,
+    function: &str,
+    inputs: &str,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    finite_result(m.iter(), function, inputs)?;
+    Ok(to_py2(py, m))
+}

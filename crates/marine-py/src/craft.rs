@@ -9,7 +9,9 @@ use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::convert::{IntoPy, array, marine_err, to_py1, to_py2, vector};
+use crate::convert::{
+    IntoPy, array, finite_result, marine_err, to_py1_finite, to_py2, to_py2_finite, vector,
+};
 
 fn config_err(e: marine_core::config::ConfigError) -> PyErr {
     marine_err(e.to_string())
@@ -164,7 +166,12 @@ impl Craft {
         py: Python<'py>,
         nu: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        Ok(to_py2(py, &self.craft.coriolis(&vector::<6>(nu, "nu")?)))
+        to_py2_finite(
+            py,
+            &self.craft.coriolis(&vector::<6>(nu, "nu")?),
+            "Craft.coriolis",
+            "nu",
+        )
     }
 
     fn damping<'py>(
@@ -172,7 +179,12 @@ impl Craft {
         py: Python<'py>,
         nu_r: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        Ok(to_py2(py, &self.craft.damping(&vector::<6>(nu_r, "nu_r")?)))
+        to_py2_finite(
+            py,
+            &self.craft.damping(&vector::<6>(nu_r, "nu_r")?),
+            "Craft.damping",
+            "nu_r",
+        )
     }
 
     fn restoring<'py>(
@@ -180,11 +192,18 @@ impl Craft {
         py: Python<'py>,
         eta: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        Ok(to_py1(py, &self.craft.restoring(&pose(eta)?)))
+        to_py1_finite(
+            py,
+            &self.craft.restoring(&pose(eta)?),
+            "Craft.restoring",
+            "eta",
+        )
     }
 
     fn kinetic_energy(&self, nu: &Bound<'_, PyAny>) -> PyResult<f64> {
-        Ok(self.craft.kinetic_energy(&vector::<6>(nu, "nu")?))
+        let e = self.craft.kinetic_energy(&vector::<6>(nu, "nu")?);
+        finite_result([&e], "Craft.kinetic_energy", "nu")?;
+        Ok(e)
     }
 
     fn acceleration<'py>(
@@ -197,7 +216,12 @@ impl Craft {
         let p = pose(eta)?;
         let nu = vector::<6>(nu, "nu")?;
         let tau: Vector6<f64> = vector(tau, "tau")?;
-        Ok(to_py1(py, &self.craft.acceleration_at(&p, &nu, &tau).py()?))
+        to_py1_finite(
+            py,
+            &self.craft.acceleration_at(&p, &nu, &tau).py()?,
+            "Craft.acceleration",
+            "eta, nu and tau",
+        )
     }
 
     fn derivative<'py>(
@@ -211,14 +235,21 @@ impl Craft {
         match shape.as_slice() {
             [12] => {
                 let x: SVector<f64, 12> = vector(x, "x")?;
-                Ok(to_py1(py, &self.craft.derivative_euler(&x, &tau).py()?))
+                to_py1_finite(
+                    py,
+                    &self.craft.derivative_euler(&x, &tau).py()?,
+                    "Craft.derivative",
+                    "x and tau",
+                )
             }
             [13] => {
                 let x: SVector<f64, 13> = vector(x, "x")?;
-                Ok(to_py1(
+                to_py1_finite(
                     py,
                     &self.craft.derivative_quaternion(&x, &tau).py()?,
-                ))
+                    "Craft.derivative",
+                    "x and tau",
+                )
             }
             _ => Err(marine_err(format!(
                 "x must have shape (12,) ([eta; nu] with Euler angles) or (13,) (with a quaternion), got {shape:?}"

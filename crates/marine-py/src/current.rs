@@ -6,7 +6,7 @@ use marine_core::{Current, Environment, current};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 
-use crate::convert::{IntoPy, matrix, to_py1, to_py2, vector};
+use crate::convert::{IntoPy, RealArg, matrix, to_py1, to_py2, vector};
 
 fn args(
     nu: &Bound<'_, PyAny>,
@@ -22,13 +22,19 @@ fn args(
 
 /// `v_cⁿ = [V_c cos β_c, V_c sin β_c, w_c]` of a current of speed `V_c ≥ 0` flowing towards `β_c`.
 #[pyfunction]
-#[pyo3(signature = (speed, direction, vertical = 0.0))]
+#[pyo3(
+    signature = (speed, direction, vertical = RealArg::val(0.0)),
+    text_signature = "(speed, direction, vertical=0.0)"
+)]
 pub fn current_velocity_ned<'py>(
     py: Python<'py>,
-    speed: f64,
-    direction: f64,
-    vertical: f64,
+    speed: RealArg,
+    direction: RealArg,
+    vertical: RealArg,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let speed = speed.get("speed")?;
+    let direction = direction.get("direction")?;
+    let vertical = vertical.get("vertical")?;
     let env = Environment {
         current: Current {
             speed,

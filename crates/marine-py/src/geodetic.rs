@@ -10,7 +10,7 @@ use marine_core::standard_models as sm;
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 
-use crate::convert::{IntoPy, array, marine_err, scalar, to_py1, to_py2, vector};
+use crate::convert::{IntoPy, RealArg, array, marine_err, scalar, to_py1, to_py2, vector};
 
 type V3 = (f64, f64, f64);
 
@@ -24,14 +24,20 @@ fn llh(l: f64, mu: f64, h: f64, names: [&str; 3]) -> PyResult<Geodetic<f64>> {
 
 /// ECEF `(x, y, z)` (m) of longitude, latitude (rad) and height (m).
 #[pyfunction]
-pub fn geodetic_llh_to_ecef(l: f64, mu: f64, h: f64) -> PyResult<V3> {
+pub fn geodetic_llh_to_ecef(l: RealArg, mu: RealArg, h: RealArg) -> PyResult<V3> {
+    let l = l.get("l")?;
+    let mu = mu.get("mu")?;
+    let h = h.get("h")?;
     let p = geodetic::llh_to_ecef(&llh(l, mu, h, ["l", "mu", "h"])?).py()?;
     Ok((p.x, p.y, p.z))
 }
 
 /// `(l, mu, h)` (rad, rad, m) of an ECEF position (m).
 #[pyfunction]
-pub fn geodetic_ecef_to_llh(x: f64, y: f64, z: f64) -> PyResult<V3> {
+pub fn geodetic_ecef_to_llh(x: RealArg, y: RealArg, z: RealArg) -> PyResult<V3> {
+    let x = x.get("x")?;
+    let y = y.get("y")?;
+    let z = z.get("z")?;
     let p = Vector3::new(scalar(x, "x")?, scalar(y, "y")?, scalar(z, "z")?);
     let g = geodetic::ecef_to_llh(&p).py()?;
     Ok((g.longitude, g.latitude, g.height))
@@ -41,9 +47,11 @@ pub fn geodetic_ecef_to_llh(x: f64, y: f64, z: f64) -> PyResult<V3> {
 #[pyfunction]
 pub fn geodetic_rotation_ned_to_ecef<'py>(
     py: Python<'py>,
-    l: f64,
-    mu: f64,
+    l: RealArg,
+    mu: RealArg,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let l = l.get("l")?;
+    let mu = mu.get("mu")?;
     let r = geodetic::rotation_ned_to_ecef(scalar(l, "l")?, scalar(mu, "mu")?);
     Ok(to_py2(py, &r))
 }
@@ -51,13 +59,19 @@ pub fn geodetic_rotation_ned_to_ecef<'py>(
 /// Flat-Earth NED `(x, y, z)` (m) of `(l, mu, h)` relative to the origin `(l0, mu0, h_ref)`.
 #[pyfunction]
 pub fn geodetic_llh_to_flat(
-    l: f64,
-    mu: f64,
-    h: f64,
-    l0: f64,
-    mu0: f64,
-    h_ref: f64,
+    l: RealArg,
+    mu: RealArg,
+    h: RealArg,
+    l0: RealArg,
+    mu0: RealArg,
+    h_ref: RealArg,
 ) -> PyResult<V3> {
+    let l = l.get("l")?;
+    let mu = mu.get("mu")?;
+    let h = h.get("h")?;
+    let l0 = l0.get("l0")?;
+    let mu0 = mu0.get("mu0")?;
+    let h_ref = h_ref.get("h_ref")?;
     let p = geodetic::llh_to_flat(
         &llh(l, mu, h, ["l", "mu", "h"])?,
         &llh(l0, mu0, h_ref, ["l0", "mu0", "h_ref"])?,
@@ -68,7 +82,20 @@ pub fn geodetic_llh_to_flat(
 
 /// `(l, mu, h)` of a flat-Earth NED position (m) relative to the origin `(l0, mu0, h_ref)`.
 #[pyfunction]
-pub fn geodetic_flat_to_llh(x: f64, y: f64, z: f64, l0: f64, mu0: f64, h_ref: f64) -> PyResult<V3> {
+pub fn geodetic_flat_to_llh(
+    x: RealArg,
+    y: RealArg,
+    z: RealArg,
+    l0: RealArg,
+    mu0: RealArg,
+    h_ref: RealArg,
+) -> PyResult<V3> {
+    let x = x.get("x")?;
+    let y = y.get("y")?;
+    let z = z.get("z")?;
+    let l0 = l0.get("l0")?;
+    let mu0 = mu0.get("mu0")?;
+    let h_ref = h_ref.get("h_ref")?;
     let p = Vector3::new(scalar(x, "x")?, scalar(y, "y")?, scalar(z, "z")?);
     let g = geodetic::flat_to_llh(&p, &llh(l0, mu0, h_ref, ["l0", "mu0", "h_ref"])?).py()?;
     Ok((g.longitude, g.latitude, g.height))
@@ -140,7 +167,12 @@ pub fn quat_hamilton_product<'py>(
 
 /// The PD rule of thumb `T = T_n / (2 pi zeta)` (s).
 #[pyfunction]
-pub fn damping_time_constant_from_natural_period(natural_period: f64, zeta: f64) -> PyResult<f64> {
+pub fn damping_time_constant_from_natural_period(
+    natural_period: RealArg,
+    zeta: RealArg,
+) -> PyResult<f64> {
+    let natural_period = natural_period.get("natural_period")?;
+    let zeta = zeta.get("zeta")?;
     damping::time_constant_from_natural_period(natural_period, zeta).py()
 }
 

@@ -18,7 +18,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyString;
 
 use crate::convert::{
-    array, core_err, dvector, marine_err, matrix, shape_text, to_py1, to_py2, vector,
+    RealArg, array, core_err, dvector, marine_err, matrix, shape_text, to_py1, to_py2, vector,
 };
 use crate::hydrostatics::environment;
 
@@ -49,7 +49,10 @@ fn named(names: &'static [(&'static str, &'static str)]) -> impl Fn(Error) -> Py
 /// `m = 4/3 π ρ a b²` (kg) of a spheroid with semi-axes `a`, `b` (m).
 #[pyfunction]
 #[pyo3(signature = (a, b, water_density = None))]
-pub fn spheroid_mass(a: f64, b: f64, water_density: Option<f64>) -> PyResult<f64> {
+pub fn spheroid_mass(a: RealArg, b: RealArg, water_density: Option<RealArg>) -> PyResult<f64> {
+    let a = a.get("a")?;
+    let b = b.get("b")?;
+    let water_density = RealArg::opt(water_density, "water_density")?;
     let env = environment(water_density, None, None)?;
     hd::spheroid_mass(a, b, &env).map_err(named(&[]))
 }
@@ -59,12 +62,15 @@ pub fn spheroid_mass(a: f64, b: f64, water_density: Option<f64>) -> PyResult<f64
 #[pyo3(signature = (a, b, nu2, r_bg, water_density = None))]
 pub fn spheroid_rigid_body<'py>(
     py: Python<'py>,
-    a: f64,
-    b: f64,
+    a: RealArg,
+    b: RealArg,
     nu2: &Bound<'py, PyAny>,
     r_bg: &Bound<'py, PyAny>,
-    water_density: Option<f64>,
+    water_density: Option<RealArg>,
 ) -> PyResult<MatrixPair<'py>> {
+    let a = a.get("a")?;
+    let b = b.get("b")?;
+    let water_density = RealArg::opt(water_density, "water_density")?;
     let env = environment(water_density, None, None)?;
     let (nu2, r_bg) = (vector::<3>(nu2, "nu2")?, vector::<3>(r_bg, "r_bg")?);
     let (m, c) = hd::spheroid_rigid_body(a, b, &nu2, &r_bg, &env).map_err(named(&[]))?;
@@ -73,7 +79,9 @@ pub fn spheroid_rigid_body<'py>(
 
 /// Lamb's k-factors `(e, k₁, k₂, k′)` of a prolate spheroid.
 #[pyfunction]
-pub fn lamb_k_factors(a: f64, b: f64) -> PyResult<(f64, f64, f64, f64)> {
+pub fn lamb_k_factors(a: RealArg, b: RealArg) -> PyResult<(f64, f64, f64, f64)> {
+    let a = a.get("a")?;
+    let b = b.get("b")?;
     let LambFactors { e, k1, k2, k_prime } = hd::lamb_k_factors(a, b).map_err(named(&[]))?;
     crate::convert::finite_result([&e, &k1, &k2, &k_prime], "lamb_k_factors", "a and b")?;
     Ok((e, k1, k2, k_prime))
@@ -81,14 +89,21 @@ pub fn lamb_k_factors(a: f64, b: f64) -> PyResult<(f64, f64, f64, f64)> {
 
 /// `M_A` (6×6) of a prolate spheroid (MSS `imlay61`, first output).
 #[pyfunction]
-#[pyo3(signature = (a, b, r44 = 0.0, water_density = None))]
+#[pyo3(
+    signature = (a, b, r44 = RealArg::val(0.0), water_density = None),
+    text_signature = "(a, b, r44=0.0, water_density=None)"
+)]
 pub fn spheroid_added_mass<'py>(
     py: Python<'py>,
-    a: f64,
-    b: f64,
-    r44: f64,
-    water_density: Option<f64>,
+    a: RealArg,
+    b: RealArg,
+    r44: RealArg,
+    water_density: Option<RealArg>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let a = a.get("a")?;
+    let b = b.get("b")?;
+    let r44 = r44.get("r44")?;
+    let water_density = RealArg::opt(water_density, "water_density")?;
     let env = environment(water_density, None, None)?;
     let m_a = hd::spheroid_added_mass(a, b, r44, &env).map_err(named(&[]))?;
     Ok(to_py2(py, &m_a))
@@ -97,20 +112,31 @@ pub fn spheroid_added_mass<'py>(
 /// Söding's surge added mass `A₁₁ = −X_u̇` (kg) (MSS `addedMassSurge`).
 #[pyfunction]
 #[pyo3(signature = (mass, length, water_density = None))]
-pub fn added_mass_surge(mass: f64, length: f64, water_density: Option<f64>) -> PyResult<f64> {
+pub fn added_mass_surge(
+    mass: RealArg,
+    length: RealArg,
+    water_density: Option<RealArg>,
+) -> PyResult<f64> {
+    let mass = mass.get("mass")?;
+    let length = length.get("length")?;
+    let water_density = RealArg::opt(water_density, "water_density")?;
     let env = environment(water_density, None, None)?;
     hd::added_mass_surge(mass, length, &env).map_err(named(&[("m", "mass"), ("L", "length")]))
 }
 
 /// Hoerner's 2-D cross-flow drag coefficient (MSS `Hoerner`).
 #[pyfunction]
-pub fn hoerner(beam: f64, draft: f64) -> PyResult<f64> {
+pub fn hoerner(beam: RealArg, draft: RealArg) -> PyResult<f64> {
+    let beam = beam.get("beam")?;
+    let draft = draft.get("draft")?;
     hd::hoerner(beam, draft).map_err(named(&[("B", "beam"), ("T", "draft")]))
 }
 
 /// 2-D drag coefficient of a finite circular cylinder (MSS `cylinderDrag`).
 #[pyfunction]
-pub fn cylinder_drag_2d(reynolds: f64, slenderness: f64) -> PyResult<f64> {
+pub fn cylinder_drag_2d(reynolds: RealArg, slenderness: RealArg) -> PyResult<f64> {
+    let reynolds = reynolds.get("reynolds")?;
+    let slenderness = slenderness.get("slenderness")?;
     hd::cylinder_drag_2d(reynolds, slenderness)
         .map_err(named(&[("Re", "reynolds"), ("L/D", "slenderness")]))
 }
@@ -127,11 +153,14 @@ fn drag_model(model: &Bound<'_, PyAny>) -> PyResult<CrossFlowDragModel<f64>> {
             ))),
         };
     }
-    match model.extract::<f64>() {
+    // A real number (not a bool); an exception other than a wrong type (a KeyboardInterrupt
+    // raised by `__float__`) propagates unchanged.
+    match model.extract::<RealArg>()?.get("model") {
         Ok(cd) => Ok(CrossFlowDragModel::Constant(cd)),
-        Err(_) => Err(marine_err(
+        Err(e) if e.is_instance_of::<pyo3::exceptions::PyTypeError>(model.py()) => Err(marine_err(
             "model must be 'hoerner', 'cylinder' or a drag coefficient (float)",
         )),
+        Err(e) => Err(e),
     }
 }
 
@@ -141,14 +170,19 @@ fn drag_model(model: &Bound<'_, PyAny>) -> PyResult<CrossFlowDragModel<f64>> {
 #[allow(clippy::too_many_arguments)]
 pub fn cross_flow_drag<'py>(
     py: Python<'py>,
-    length: f64,
-    beam: f64,
-    draft: f64,
+    length: RealArg,
+    beam: RealArg,
+    draft: RealArg,
     nu_r: &Bound<'py, PyAny>,
     model: &Bound<'py, PyAny>,
-    water_density: Option<f64>,
-    kinematic_viscosity: Option<f64>,
+    water_density: Option<RealArg>,
+    kinematic_viscosity: Option<RealArg>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let length = length.get("length")?;
+    let beam = beam.get("beam")?;
+    let draft = draft.get("draft")?;
+    let water_density = RealArg::opt(water_density, "water_density")?;
+    let kinematic_viscosity = RealArg::opt(kinematic_viscosity, "kinematic_viscosity")?;
     let env = environment(water_density, None, kinematic_viscosity)?;
     let nu_r = vector::<6>(nu_r, "nu_r")?;
     let model = drag_model(model)?;
@@ -167,10 +201,13 @@ pub fn cross_flow_drag<'py>(
 #[pyfunction]
 #[pyo3(signature = (length, section, water_density = None))]
 pub fn cross_flow_modulus_coefficients(
-    length: f64,
-    section: f64,
-    water_density: Option<f64>,
+    length: RealArg,
+    section: RealArg,
+    water_density: Option<RealArg>,
 ) -> PyResult<Modulus> {
+    let length = length.get("length")?;
+    let section = section.get("section")?;
+    let water_density = RealArg::opt(water_density, "water_density")?;
     let env = environment(water_density, None, None)?;
     let CrossFlowModulusCoefficients {
         y_vv,
@@ -195,14 +232,22 @@ const LIFT_DRAG_NAMES: &[(&str, &str)] = &[
 
 /// `(C_L, C_D)` at one angle of attack (MSS `coeffLiftDrag`).
 #[pyfunction]
-#[pyo3(signature = (span, area, cd0, alpha, sigma = 0.0))]
+#[pyo3(
+    signature = (span, area, cd0, alpha, sigma = RealArg::val(0.0)),
+    text_signature = "(span, area, cd0, alpha, sigma=0.0)"
+)]
 pub fn lift_drag_coefficients(
-    span: f64,
-    area: f64,
-    cd0: f64,
-    alpha: f64,
-    sigma: f64,
+    span: RealArg,
+    area: RealArg,
+    cd0: RealArg,
+    alpha: RealArg,
+    sigma: RealArg,
 ) -> PyResult<(f64, f64)> {
+    let span = span.get("span")?;
+    let area = area.get("area")?;
+    let cd0 = cd0.get("cd0")?;
+    let alpha = alpha.get("alpha")?;
+    let sigma = sigma.get("sigma")?;
     let LiftDragCoefficients { cl, cd } = hd::lift_drag_coefficients(span, area, cd0, alpha, sigma)
         .map_err(named(LIFT_DRAG_NAMES))?;
     Ok((cl, cd))
@@ -210,18 +255,28 @@ pub fn lift_drag_coefficients(
 
 /// Lift and drag force `[X, 0, Z, 0, 0, 0]` (N) (MSS `forceLiftDrag`).
 #[pyfunction]
-#[pyo3(signature = (span, area, cd0, alpha, u_r, sigma = 0.0, water_density = None))]
+#[pyo3(
+    signature = (span, area, cd0, alpha, u_r, sigma = RealArg::val(0.0), water_density = None),
+    text_signature = "(span, area, cd0, alpha, u_r, sigma=0.0, water_density=None)"
+)]
 #[allow(clippy::too_many_arguments)]
 pub fn lift_drag_force<'py>(
     py: Python<'py>,
-    span: f64,
-    area: f64,
-    cd0: f64,
-    alpha: f64,
-    u_r: f64,
-    sigma: f64,
-    water_density: Option<f64>,
+    span: RealArg,
+    area: RealArg,
+    cd0: RealArg,
+    alpha: RealArg,
+    u_r: RealArg,
+    sigma: RealArg,
+    water_density: Option<RealArg>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let span = span.get("span")?;
+    let area = area.get("area")?;
+    let cd0 = cd0.get("cd0")?;
+    let alpha = alpha.get("alpha")?;
+    let u_r = u_r.get("u_r")?;
+    let sigma = sigma.get("sigma")?;
+    let water_density = RealArg::opt(water_density, "water_density")?;
     let env = environment(water_density, None, None)?;
     let tau = hd::lift_drag_force(span, area, cd0, alpha, u_r, sigma, &env)
         .map_err(named(LIFT_DRAG_NAMES))?;
@@ -230,7 +285,8 @@ pub fn lift_drag_force<'py>(
 
 /// ITTC-57 friction coefficient `0.075 / (log₁₀ R_n − 2)²`.
 #[pyfunction]
-pub fn ittc57_friction_coefficient(reynolds: f64) -> PyResult<f64> {
+pub fn ittc57_friction_coefficient(reynolds: RealArg) -> PyResult<f64> {
+    let reynolds = reynolds.get("reynolds")?;
     hd::ittc57_friction_coefficient(reynolds).map_err(named(&[("Rn", "reynolds")]))
 }
 
@@ -239,14 +295,21 @@ pub fn ittc57_friction_coefficient(reynolds: f64) -> PyResult<f64> {
 #[pyo3(signature = (u_r, length, wetted_surface, form_factor, residual, water_density = None, kinematic_viscosity = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn ittc_surge_resistance(
-    u_r: f64,
-    length: f64,
-    wetted_surface: f64,
-    form_factor: f64,
-    residual: f64,
-    water_density: Option<f64>,
-    kinematic_viscosity: Option<f64>,
+    u_r: RealArg,
+    length: RealArg,
+    wetted_surface: RealArg,
+    form_factor: RealArg,
+    residual: RealArg,
+    water_density: Option<RealArg>,
+    kinematic_viscosity: Option<RealArg>,
 ) -> PyResult<f64> {
+    let u_r = u_r.get("u_r")?;
+    let length = length.get("length")?;
+    let wetted_surface = wetted_surface.get("wetted_surface")?;
+    let form_factor = form_factor.get("form_factor")?;
+    let residual = residual.get("residual")?;
+    let water_density = RealArg::opt(water_density, "water_density")?;
+    let kinematic_viscosity = RealArg::opt(kinematic_viscosity, "kinematic_viscosity")?;
     let env = environment(water_density, None, kinematic_viscosity)?;
     hd::ittc_surge_resistance(u_r, length, wetted_surface, form_factor, residual, &env).map_err(
         named(&[
@@ -263,15 +326,23 @@ pub fn ittc_surge_resistance(
 #[pyo3(signature = (u_r, u_r_max, length, wetted_surface, frontal_area, current_coefficient, alpha, kinematic_viscosity = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn modified_ittc_friction_coefficient(
-    u_r: f64,
-    u_r_max: f64,
-    length: f64,
-    wetted_surface: f64,
-    frontal_area: f64,
-    current_coefficient: f64,
-    alpha: f64,
-    kinematic_viscosity: Option<f64>,
+    u_r: RealArg,
+    u_r_max: RealArg,
+    length: RealArg,
+    wetted_surface: RealArg,
+    frontal_area: RealArg,
+    current_coefficient: RealArg,
+    alpha: RealArg,
+    kinematic_viscosity: Option<RealArg>,
 ) -> PyResult<f64> {
+    let u_r = u_r.get("u_r")?;
+    let u_r_max = u_r_max.get("u_r_max")?;
+    let length = length.get("length")?;
+    let wetted_surface = wetted_surface.get("wetted_surface")?;
+    let frontal_area = frontal_area.get("frontal_area")?;
+    let current_coefficient = current_coefficient.get("current_coefficient")?;
+    let alpha = alpha.get("alpha")?;
+    let kinematic_viscosity = RealArg::opt(kinematic_viscosity, "kinematic_viscosity")?;
     let env = environment(None, None, kinematic_viscosity)?;
     hd::modified_ittc_friction_coefficient(
         u_r,
@@ -297,16 +368,25 @@ pub fn modified_ittc_friction_coefficient(
 #[pyo3(signature = (u_r, mass, wetted_surface, length, t1, u_max = None, thrust_max = None, water_density = None, kinematic_viscosity = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn surge_damping(
-    u_r: f64,
-    mass: f64,
-    wetted_surface: f64,
-    length: f64,
-    t1: f64,
-    u_max: Option<f64>,
-    thrust_max: Option<f64>,
-    water_density: Option<f64>,
-    kinematic_viscosity: Option<f64>,
+    u_r: RealArg,
+    mass: RealArg,
+    wetted_surface: RealArg,
+    length: RealArg,
+    t1: RealArg,
+    u_max: Option<RealArg>,
+    thrust_max: Option<RealArg>,
+    water_density: Option<RealArg>,
+    kinematic_viscosity: Option<RealArg>,
 ) -> PyResult<(f64, f64, f64)> {
+    let u_r = u_r.get("u_r")?;
+    let mass = mass.get("mass")?;
+    let wetted_surface = wetted_surface.get("wetted_surface")?;
+    let length = length.get("length")?;
+    let t1 = t1.get("t1")?;
+    let u_max = RealArg::opt(u_max, "u_max")?;
+    let thrust_max = RealArg::opt(thrust_max, "thrust_max")?;
+    let water_density = RealArg::opt(water_density, "water_density")?;
+    let kinematic_viscosity = RealArg::opt(kinematic_viscosity, "kinematic_viscosity")?;
     let env = environment(water_density, None, kinematic_viscosity)?;
     let quadratic = match (u_max, thrust_max) {
         (None, None) => SurgeQuadratic::Ittc57,
@@ -334,7 +414,16 @@ pub fn surge_damping(
 
 /// Wageningen B-series `(K_T, K_Q)` (MSS `wageningen`).
 #[pyfunction]
-pub fn wageningen(j: f64, pitch_ratio: f64, area_ratio: f64, blades: f64) -> PyResult<(f64, f64)> {
+pub fn wageningen(
+    j: RealArg,
+    pitch_ratio: RealArg,
+    area_ratio: RealArg,
+    blades: RealArg,
+) -> PyResult<(f64, f64)> {
+    let j = j.get("j")?;
+    let pitch_ratio = pitch_ratio.get("pitch_ratio")?;
+    let area_ratio = area_ratio.get("area_ratio")?;
+    let blades = blades.get("blades")?;
     let OpenWater { kt, kq } = hd::wageningen(j, pitch_ratio, area_ratio, blades).map_err(
         named(&[("Ja, PD, AEAO, z", "j, pitch_ratio, area_ratio, blades")]),
     )?;

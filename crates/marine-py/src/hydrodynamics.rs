@@ -15,7 +15,7 @@ use numpy::{PyArray1, PyArray2, PyArray3};
 use pyo3::prelude::*;
 
 use crate::convert::{
-    IntoPy, array, finite_result, marine_err, matrix, scalar, to_py1, to_py2, vector,
+    IntoPy, RealArg, array, finite_result, marine_err, matrix, scalar, to_py1, to_py2, vector,
 };
 use crate::hydrostatics::environment;
 
@@ -46,8 +46,9 @@ fn added(m_a: &Bound<'_, PyAny>, asymmetry_tolerance: Option<f64>) -> PyResult<A
 pub fn added_mass_new<'py>(
     py: Python<'py>,
     m_a: &Bound<'py, PyAny>,
-    asymmetry_tolerance: Option<f64>,
+    asymmetry_tolerance: Option<RealArg>,
 ) -> PyResult<Pair2<'py>> {
+    let asymmetry_tolerance = RealArg::opt(asymmetry_tolerance, "asymmetry_tolerance")?;
     let a = added(m_a, asymmetry_tolerance)?;
     Ok((to_py2(py, a.mass_matrix()), to_py2(py, a.symmetric_part())))
 }
@@ -95,8 +96,9 @@ pub fn added_mass_coriolis<'py>(
     m_a: &Bound<'py, PyAny>,
     nu_r: &Bound<'py, PyAny>,
     option: &str,
-    asymmetry_tolerance: Option<f64>,
+    asymmetry_tolerance: Option<RealArg>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let asymmetry_tolerance = RealArg::opt(asymmetry_tolerance, "asymmetry_tolerance")?;
     let a = added(m_a, asymmetry_tolerance)?;
     let nu = vector::<6>(nu_r, "nu_r")?;
     Ok(to_py2(py, &a.coriolis_with(&nu, coriolis_option(option)?)))
@@ -108,8 +110,9 @@ pub fn added_mass_coriolis_force<'py>(
     py: Python<'py>,
     m_a: &Bound<'py, PyAny>,
     nu_r: &Bound<'py, PyAny>,
-    asymmetry_tolerance: Option<f64>,
+    asymmetry_tolerance: Option<RealArg>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let asymmetry_tolerance = RealArg::opt(asymmetry_tolerance, "asymmetry_tolerance")?;
     let a = added(m_a, asymmetry_tolerance)?;
     Ok(to_py1(py, &a.coriolis_force(&vector::<6>(nu_r, "nu_r")?)))
 }
@@ -121,8 +124,9 @@ pub fn added_mass_forces<'py>(
     m_a: &Bound<'py, PyAny>,
     nu_r: &Bound<'py, PyAny>,
     nu_r_dot: &Bound<'py, PyAny>,
-    asymmetry_tolerance: Option<f64>,
+    asymmetry_tolerance: Option<RealArg>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let asymmetry_tolerance = RealArg::opt(asymmetry_tolerance, "asymmetry_tolerance")?;
     let a = added(m_a, asymmetry_tolerance)?;
     let (nu, nu_dot) = (
         vector::<6>(nu_r, "nu_r")?,
@@ -136,8 +140,9 @@ pub fn added_mass_forces<'py>(
 pub fn added_mass_kinetic_energy(
     m_a: &Bound<'_, PyAny>,
     nu_r: &Bound<'_, PyAny>,
-    asymmetry_tolerance: Option<f64>,
+    asymmetry_tolerance: Option<RealArg>,
 ) -> PyResult<f64> {
+    let asymmetry_tolerance = RealArg::opt(asymmetry_tolerance, "asymmetry_tolerance")?;
     let a = added(m_a, asymmetry_tolerance)?;
     Ok(a.kinetic_energy(&vector::<6>(nu_r, "nu_r")?))
 }
@@ -150,8 +155,9 @@ pub fn added_mass_move<'py>(
     m_a: &Bound<'py, PyAny>,
     r_p: &Bound<'py, PyAny>,
     to_co: bool,
-    asymmetry_tolerance: Option<f64>,
+    asymmetry_tolerance: Option<RealArg>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let asymmetry_tolerance = RealArg::opt(asymmetry_tolerance, "asymmetry_tolerance")?;
     let a = added(m_a, asymmetry_tolerance)?;
     let r = vector::<3>(r_p, "r_p")?;
     let moved = if to_co { a.to_co(&r) } else { a.to_point(&r) }.py()?;
@@ -163,9 +169,11 @@ pub fn added_mass_move<'py>(
 #[pyo3(signature = (radius, water_density = None))]
 pub fn added_mass_sphere<'py>(
     py: Python<'py>,
-    radius: f64,
-    water_density: Option<f64>,
+    radius: RealArg,
+    water_density: Option<RealArg>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let radius = radius.get("radius")?;
+    let water_density = RealArg::opt(water_density, "water_density")?;
     let env = environment(water_density, None, None)?;
     Ok(to_py2(
         py,
@@ -180,11 +188,15 @@ pub fn added_mass_sphere<'py>(
 #[pyo3(signature = (mass, radius, length, water_density = None))]
 pub fn added_mass_cylinder<'py>(
     py: Python<'py>,
-    mass: f64,
-    radius: f64,
-    length: f64,
-    water_density: Option<f64>,
+    mass: RealArg,
+    radius: RealArg,
+    length: RealArg,
+    water_density: Option<RealArg>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let mass = mass.get("mass")?;
+    let radius = radius.get("radius")?;
+    let length = length.get("length")?;
+    let water_density = RealArg::opt(water_density, "water_density")?;
     let env = environment(water_density, None, None)?;
     Ok(to_py2(
         py,
@@ -277,8 +289,9 @@ pub fn damping_from_time_constants_floating<'py>(
     m_rb: &Bound<'py, PyAny>,
     m_a: &Bound<'py, PyAny>,
     g: &Bound<'py, PyAny>,
-    heave_damping_ratio: Option<f64>,
+    heave_damping_ratio: Option<RealArg>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let heave_damping_ratio = RealArg::opt(heave_damping_ratio, "heave_damping_ratio")?;
     let (t, z, mrb, ma) = time_constant_args(t_126, zeta_45, m_rb, m_a)?;
     let h = Hydrostatics::Floating {
         restoring_matrix: matrix::<6, 6>(g, "G")?,
@@ -300,10 +313,11 @@ pub fn damping_from_time_constants_submerged<'py>(
     zeta_45: &Bound<'py, PyAny>,
     m_rb: &Bound<'py, PyAny>,
     m_a: &Bound<'py, PyAny>,
-    weight: f64,
+    weight: RealArg,
     r_g: &Bound<'py, PyAny>,
     r_b: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let weight = weight.get("weight")?;
     let (t, z, mrb, ma) = time_constant_args(t_126, zeta_45, m_rb, m_a)?;
     let h = Hydrostatics::Submerged {
         weight,
@@ -514,10 +528,13 @@ pub fn damping_maneuvering_to_mimo<'py>(
 #[pyfunction]
 #[pyo3(signature = (speed, length, kinematic_viscosity = None))]
 pub fn damping_reynolds_number(
-    speed: f64,
-    length: f64,
-    kinematic_viscosity: Option<f64>,
+    speed: RealArg,
+    length: RealArg,
+    kinematic_viscosity: Option<RealArg>,
 ) -> PyResult<f64> {
+    let speed = speed.get("speed")?;
+    let length = length.get("length")?;
+    let kinematic_viscosity = RealArg::opt(kinematic_viscosity, "kinematic_viscosity")?;
     let env = environment(None, None, kinematic_viscosity)?;
     Ok(damping::reynolds_number(
         scalar(speed, "speed")?,
@@ -527,7 +544,8 @@ pub fn damping_reynolds_number(
 }
 
 #[pyfunction]
-pub fn damping_cylinder_drag_coefficient(reynolds: f64) -> PyResult<f64> {
+pub fn damping_cylinder_drag_coefficient(reynolds: RealArg) -> PyResult<f64> {
+    let reynolds = reynolds.get("reynolds")?;
     let re = scalar(reynolds, "reynolds")?;
     if re <= 0.0 {
         return Err(marine_err(format!("reynolds must be > 0, got {re}")));
@@ -539,11 +557,15 @@ pub fn damping_cylinder_drag_coefficient(reynolds: f64) -> PyResult<f64> {
 
 #[pyfunction]
 pub fn damping_morison_drag(
-    water_density: f64,
-    drag_coefficient: f64,
-    area: f64,
-    speed: f64,
+    water_density: RealArg,
+    drag_coefficient: RealArg,
+    area: RealArg,
+    speed: RealArg,
 ) -> PyResult<f64> {
+    let water_density = water_density.get("water_density")?;
+    let drag_coefficient = drag_coefficient.get("drag_coefficient")?;
+    let area = area.get("area")?;
+    let speed = speed.get("speed")?;
     let rho = marine_core::environment::check_water_density("water_density", water_density).py()?;
     let (cd, a) = (
         scalar(drag_coefficient, "drag_coefficient")?,
@@ -586,10 +608,13 @@ fn member(
 pub fn morison_member_check(
     position: &Bound<'_, PyAny>,
     axis: &Bound<'_, PyAny>,
-    diameter: f64,
-    length: f64,
-    drag_coefficient: Option<f64>,
+    diameter: RealArg,
+    length: RealArg,
+    drag_coefficient: Option<RealArg>,
 ) -> PyResult<()> {
+    let diameter = diameter.get("diameter")?;
+    let length = length.get("length")?;
+    let drag_coefficient = RealArg::opt(drag_coefficient, "drag_coefficient")?;
     member(position, axis, diameter, length, drag_coefficient).map(|_| ())
 }
 
@@ -599,11 +624,14 @@ pub fn morison_member_cross_flow_velocity<'py>(
     py: Python<'py>,
     position: &Bound<'py, PyAny>,
     axis: &Bound<'py, PyAny>,
-    diameter: f64,
-    length: f64,
-    drag_coefficient: Option<f64>,
+    diameter: RealArg,
+    length: RealArg,
+    drag_coefficient: Option<RealArg>,
     nu_r: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let diameter = diameter.get("diameter")?;
+    let length = length.get("length")?;
+    let drag_coefficient = RealArg::opt(drag_coefficient, "drag_coefficient")?;
     let m = member(position, axis, diameter, length, drag_coefficient)?;
     Ok(to_py1(
         py,
@@ -619,13 +647,18 @@ pub fn morison_member_force<'py>(
     py: Python<'py>,
     position: &Bound<'py, PyAny>,
     axis: &Bound<'py, PyAny>,
-    diameter: f64,
-    length: f64,
-    drag_coefficient: Option<f64>,
+    diameter: RealArg,
+    length: RealArg,
+    drag_coefficient: Option<RealArg>,
     nu_r: &Bound<'py, PyAny>,
-    water_density: Option<f64>,
-    kinematic_viscosity: Option<f64>,
+    water_density: Option<RealArg>,
+    kinematic_viscosity: Option<RealArg>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let diameter = diameter.get("diameter")?;
+    let length = length.get("length")?;
+    let drag_coefficient = RealArg::opt(drag_coefficient, "drag_coefficient")?;
+    let water_density = RealArg::opt(water_density, "water_density")?;
+    let kinematic_viscosity = RealArg::opt(kinematic_viscosity, "kinematic_viscosity")?;
     let m = member(position, axis, diameter, length, drag_coefficient)?;
     let env = environment(water_density, None, kinematic_viscosity)?;
     Ok(to_py1(py, &m.force(&vector::<6>(nu_r, "nu_r")?, &env)))

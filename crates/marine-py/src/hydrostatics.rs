@@ -13,7 +13,7 @@ use marine_core::restoring::{
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 
-use crate::convert::{IntoPy, marine_err, matrix, scalar, to_py1, to_py2, vector};
+use crate::convert::{IntoPy, RealArg, marine_err, matrix, scalar, to_py1, to_py2, vector};
 
 /// An `Environment` with the given overrides of the defaults, validated (errors name the field).
 pub(crate) fn environment(
@@ -55,12 +55,14 @@ fn submerged(
 #[pyfunction]
 pub fn restoring_rotation<'py>(
     py: Python<'py>,
-    weight: f64,
-    buoyancy: f64,
+    weight: RealArg,
+    buoyancy: RealArg,
     r: &Bound<'py, PyAny>,
     r_g: &Bound<'py, PyAny>,
     r_b: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let weight = weight.get("weight")?;
+    let buoyancy = buoyancy.get("buoyancy")?;
     let body = submerged(weight, buoyancy, r_g, r_b)?;
     let r: Matrix3<f64> = matrix(r, "R")?;
     Ok(to_py1(py, &body.restoring(&r)))
@@ -70,12 +72,14 @@ pub fn restoring_rotation<'py>(
 #[pyfunction]
 pub fn restoring_euler<'py>(
     py: Python<'py>,
-    weight: f64,
-    buoyancy: f64,
+    weight: RealArg,
+    buoyancy: RealArg,
     angles: &Bound<'py, PyAny>,
     r_g: &Bound<'py, PyAny>,
     r_b: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let weight = weight.get("weight")?;
+    let buoyancy = buoyancy.get("buoyancy")?;
     let body = submerged(weight, buoyancy, r_g, r_b)?;
     let a: Vector3<f64> = vector(angles, "angles")?;
     Ok(to_py1(py, &body.restoring_euler(&a)))
@@ -84,11 +88,13 @@ pub fn restoring_euler<'py>(
 #[pyfunction]
 pub fn restoring_parameters<'py>(
     py: Python<'py>,
-    weight: f64,
-    buoyancy: f64,
+    weight: RealArg,
+    buoyancy: RealArg,
     r_g: &Bound<'py, PyAny>,
     r_b: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let weight = weight.get("weight")?;
+    let buoyancy = buoyancy.get("buoyancy")?;
     Ok(to_py1(
         py,
         &submerged(weight, buoyancy, r_g, r_b)?.parameters(),
@@ -109,11 +115,13 @@ pub fn restoring_regressor<'py>(
 #[pyfunction]
 pub fn submerged_restoring_matrix<'py>(
     py: Python<'py>,
-    weight: f64,
-    buoyancy: f64,
+    weight: RealArg,
+    buoyancy: RealArg,
     r_g: &Bound<'py, PyAny>,
     r_b: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let weight = weight.get("weight")?;
+    let buoyancy = buoyancy.get("buoyancy")?;
     Ok(to_py2(
         py,
         &submerged(weight, buoyancy, r_g, r_b)?.restoring_matrix(),
@@ -124,13 +132,17 @@ pub fn submerged_restoring_matrix<'py>(
 #[pyfunction]
 #[pyo3(signature = (mass, volume, r_g, r_b, water_density = None, gravity = None))]
 pub fn submerged_body_from_mass_and_volume(
-    mass: f64,
-    volume: f64,
+    mass: RealArg,
+    volume: RealArg,
     r_g: &Bound<'_, PyAny>,
     r_b: &Bound<'_, PyAny>,
-    water_density: Option<f64>,
-    gravity: Option<f64>,
+    water_density: Option<RealArg>,
+    gravity: Option<RealArg>,
 ) -> PyResult<(f64, f64)> {
+    let mass = mass.get("mass")?;
+    let volume = volume.get("volume")?;
+    let water_density = RealArg::opt(water_density, "water_density")?;
+    let gravity = RealArg::opt(gravity, "gravity")?;
     let env = environment(water_density, gravity, None)?;
     let b = SubmergedBody::from_mass_and_volume(
         mass,
@@ -159,15 +171,22 @@ fn floating(
 #[allow(clippy::too_many_arguments)]
 pub fn floating_restoring_matrix<'py>(
     py: Python<'py>,
-    volume: f64,
-    waterplane_area: f64,
-    gm_t: f64,
-    gm_l: f64,
-    lcf: f64,
+    volume: RealArg,
+    waterplane_area: RealArg,
+    gm_t: RealArg,
+    gm_l: RealArg,
+    lcf: RealArg,
     r_p: Option<&Bound<'py, PyAny>>,
-    water_density: Option<f64>,
-    gravity: Option<f64>,
+    water_density: Option<RealArg>,
+    gravity: Option<RealArg>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let volume = volume.get("volume")?;
+    let waterplane_area = waterplane_area.get("waterplane_area")?;
+    let gm_t = gm_t.get("gm_t")?;
+    let gm_l = gm_l.get("gm_l")?;
+    let lcf = lcf.get("lcf")?;
+    let water_density = RealArg::opt(water_density, "water_density")?;
+    let gravity = RealArg::opt(gravity, "gravity")?;
     let env = environment(water_density, gravity, None)?;
     let r_p = match r_p {
         Some(r) => vector::<3>(r, "r_p")?,
@@ -184,15 +203,22 @@ pub fn floating_restoring_matrix<'py>(
 #[allow(clippy::too_many_arguments)]
 pub fn floating_restoring<'py>(
     py: Python<'py>,
-    volume: f64,
-    waterplane_area: f64,
-    gm_t: f64,
-    gm_l: f64,
-    lcf: f64,
+    volume: RealArg,
+    waterplane_area: RealArg,
+    gm_t: RealArg,
+    gm_l: RealArg,
+    lcf: RealArg,
     eta: &Bound<'py, PyAny>,
-    water_density: Option<f64>,
-    gravity: Option<f64>,
+    water_density: Option<RealArg>,
+    gravity: Option<RealArg>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let volume = volume.get("volume")?;
+    let waterplane_area = waterplane_area.get("waterplane_area")?;
+    let gm_t = gm_t.get("gm_t")?;
+    let gm_l = gm_l.get("gm_l")?;
+    let lcf = lcf.get("lcf")?;
+    let water_density = RealArg::opt(water_density, "water_density")?;
+    let gravity = RealArg::opt(gravity, "gravity")?;
     let env = environment(water_density, gravity, None)?;
     let ship = floating(volume, waterplane_area, gm_t, gm_l, lcf)?;
     Ok(to_py1(py, &ship.restoring(&env, &vector::<6>(eta, "eta")?)))
@@ -201,12 +227,17 @@ pub fn floating_restoring<'py>(
 /// Validates floating hydrostatics (raises `MarineError` naming the bad field).
 #[pyfunction]
 pub fn floating_check(
-    volume: f64,
-    waterplane_area: f64,
-    gm_t: f64,
-    gm_l: f64,
-    lcf: f64,
+    volume: RealArg,
+    waterplane_area: RealArg,
+    gm_t: RealArg,
+    gm_l: RealArg,
+    lcf: RealArg,
 ) -> PyResult<()> {
+    let volume = volume.get("volume")?;
+    let waterplane_area = waterplane_area.get("waterplane_area")?;
+    let gm_t = gm_t.get("gm_t")?;
+    let gm_l = gm_l.get("gm_l")?;
+    let lcf = lcf.get("lcf")?;
     floating(volume, waterplane_area, gm_t, gm_l, lcf).map(|_| ())
 }
 
@@ -215,15 +246,23 @@ pub fn floating_check(
 #[allow(clippy::too_many_arguments)]
 pub fn restoring_matrix_from_waterplane<'py>(
     py: Python<'py>,
-    volume: f64,
-    waterplane_area: f64,
-    first_moment: f64,
-    i_t: f64,
-    i_l: f64,
-    bg_z: f64,
-    water_density: Option<f64>,
-    gravity: Option<f64>,
+    volume: RealArg,
+    waterplane_area: RealArg,
+    first_moment: RealArg,
+    i_t: RealArg,
+    i_l: RealArg,
+    bg_z: RealArg,
+    water_density: Option<RealArg>,
+    gravity: Option<RealArg>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let volume = volume.get("volume")?;
+    let waterplane_area = waterplane_area.get("waterplane_area")?;
+    let first_moment = first_moment.get("first_moment")?;
+    let i_t = i_t.get("i_t")?;
+    let i_l = i_l.get("i_l")?;
+    let bg_z = bg_z.get("bg_z")?;
+    let water_density = RealArg::opt(water_density, "water_density")?;
+    let gravity = RealArg::opt(gravity, "gravity")?;
     let env = environment(water_density, gravity, None)?;
     let g = restoring::restoring_matrix_from_waterplane(
         &env,
@@ -239,14 +278,19 @@ pub fn restoring_matrix_from_waterplane<'py>(
 }
 
 #[pyfunction]
-pub fn metacentric_radius(moment_of_area: f64, volume: f64) -> PyResult<f64> {
+pub fn metacentric_radius(moment_of_area: RealArg, volume: RealArg) -> PyResult<f64> {
+    let moment_of_area = moment_of_area.get("moment_of_area")?;
+    let volume = volume.get("volume")?;
     let bm = restoring::metacentric_radius(moment_of_area, volume).py()?;
     crate::convert::finite_result([&bm], "metacentric_radius", "moment_of_area and volume")?;
     Ok(bm)
 }
 
 #[pyfunction]
-pub fn metacentric_height(kb: f64, bm: f64, kg: f64) -> PyResult<f64> {
+pub fn metacentric_height(kb: RealArg, bm: RealArg, kg: RealArg) -> PyResult<f64> {
+    let kb = kb.get("kb")?;
+    let bm = bm.get("bm")?;
+    let kg = kg.get("kg")?;
     Ok(restoring::metacentric_height(
         scalar(kb, "KB")?,
         scalar(bm, "BM")?,
@@ -256,7 +300,9 @@ pub fn metacentric_height(kb: f64, bm: f64, kg: f64) -> PyResult<f64> {
 
 /// `(I_T, I_L)` (m⁴) of a rectangular water plane.
 #[pyfunction]
-pub fn rectangular_waterplane_moments(length: f64, beam: f64) -> PyResult<(f64, f64)> {
+pub fn rectangular_waterplane_moments(length: RealArg, beam: RealArg) -> PyResult<(f64, f64)> {
+    let length = length.get("length")?;
+    let beam = beam.get("beam")?;
     let WaterplaneMoments {
         transverse,
         longitudinal,
@@ -266,7 +312,9 @@ pub fn rectangular_waterplane_moments(length: f64, beam: f64) -> PyResult<(f64, 
 
 #[pyfunction]
 #[pyo3(signature = (gm, gm_min, axis = "transverse"))]
-pub fn check_metacentric_stability(gm: f64, gm_min: f64, axis: &str) -> PyResult<f64> {
+pub fn check_metacentric_stability(gm: RealArg, gm_min: RealArg, axis: &str) -> PyResult<f64> {
+    let gm = gm.get("gm")?;
+    let gm_min = gm_min.get("gm_min")?;
     let axis = match axis {
         "transverse" => StabilityAxis::Transverse,
         "longitudinal" => StabilityAxis::Longitudinal,
@@ -282,14 +330,21 @@ pub fn check_metacentric_stability(gm: f64, gm_min: f64, axis: &str) -> PyResult
 /// `(GM, BM, z_b)` (m) of a vehicle diving from the surface.
 #[pyfunction]
 pub fn gm_surfaced_to_submerged(
-    moment_of_area: f64,
-    volume: f64,
-    depth: f64,
-    draft: f64,
-    z_b_surface: f64,
-    z_b_submerged: f64,
-    z_g: f64,
+    moment_of_area: RealArg,
+    volume: RealArg,
+    depth: RealArg,
+    draft: RealArg,
+    z_b_surface: RealArg,
+    z_b_submerged: RealArg,
+    z_g: RealArg,
 ) -> PyResult<(f64, f64, f64)> {
+    let moment_of_area = moment_of_area.get("moment_of_area")?;
+    let volume = volume.get("volume")?;
+    let depth = depth.get("depth")?;
+    let draft = draft.get("draft")?;
+    let z_b_surface = z_b_surface.get("z_b_surface")?;
+    let z_b_submerged = z_b_submerged.get("z_b_submerged")?;
+    let z_g = z_g.get("z_g")?;
     let s = restoring::gm_surfaced_to_submerged(
         moment_of_area,
         volume,

@@ -11,7 +11,7 @@ use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::convert::{IntoPy, array, marine_err, matrix, shape_text, to_py2, vector};
+use crate::convert::{IntoPy, RealArg, array, marine_err, matrix, shape_text, to_py2, vector};
 
 /// `Φ(R, ν, ν̇)`, shape (6, 22).
 #[pyfunction]
@@ -44,15 +44,19 @@ fn samples(obj: &Bound<'_, PyAny>, name: &str, tail: &[usize]) -> PyResult<(usiz
 /// `(n, 6)`. Returns a dict with `theta`, `eigenvalues`, `rank`, `sufficient`,
 /// `rms_residual`, `unidentifiable` (shape `(22 − rank, 22)`) and `parameter_names`.
 #[pyfunction]
-#[pyo3(signature = (rotations, nu, nu_dot, tau, tolerance = 1e-12))]
+#[pyo3(
+    signature = (rotations, nu, nu_dot, tau, tolerance = RealArg::val(1e-12)),
+    text_signature = "(rotations, nu, nu_dot, tau, tolerance=1e-12)"
+)]
 pub fn identify<'py>(
     py: Python<'py>,
     rotations: &Bound<'py, PyAny>,
     nu: &Bound<'py, PyAny>,
     nu_dot: &Bound<'py, PyAny>,
     tau: &Bound<'py, PyAny>,
-    tolerance: f64,
+    tolerance: RealArg,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let tolerance = tolerance.get("tolerance")?;
     let (n, r) = samples(rotations, "rotations", &[3, 3])?;
     let (n1, v) = samples(nu, "nu", &[6])?;
     let (n2, vd) = samples(nu_dot, "nu_dot", &[6])?;

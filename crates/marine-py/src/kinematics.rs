@@ -6,7 +6,7 @@ use marine_core::nalgebra::{UnitQuaternion, Vector3, Vector4};
 use numpy::{PyArray1, PyArray2, PyArrayDyn};
 use pyo3::prelude::*;
 
-use crate::convert::{IntoPy, array, marine_err, matrix, to_py1, to_py2, vector};
+use crate::convert::{IntoPy, array, marine_err, matrix, to_py1_finite, to_py2_finite, vector};
 
 /// A unit quaternion argument `[η, ε₁, ε₂, ε₃]` (norm within 1e-6 of 1, renormalised).
 pub fn unit_quaternion(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<UnitQuaternion<f64>> {
@@ -21,14 +21,14 @@ pub fn unit_quaternion(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<UnitQuate
 
 #[pyfunction]
 pub fn skew<'py>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    Ok(to_py2(py, &math::skew(&vector::<3>(a, "a")?)))
+    to_py2_finite(py, &math::skew(&vector::<3>(a, "a")?), "skew", "a")
 }
 
 #[pyfunction]
 #[pyo3(name = "vex")]
 pub fn vex_py<'py>(py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let m = matrix::<3, 3>(s, "S")?;
-    Ok(to_py1(py, &math::vex(&m).py()?))
+    to_py1_finite(py, &math::vex(&m).py()?, "vex", "S")
 }
 
 #[pyfunction]
@@ -36,7 +36,7 @@ pub fn h_matrix<'py>(
     py: Python<'py>,
     r: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    Ok(to_py2(py, &math::h_matrix(&vector::<3>(r, "r")?)))
+    to_py2_finite(py, &math::h_matrix(&vector::<3>(r, "r")?), "h_matrix", "r")
 }
 
 /// `ssa` elementwise over any array shape; `deg` selects degrees.
@@ -65,7 +65,12 @@ pub fn euler_rotation<'py>(
     py: Python<'py>,
     theta: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    Ok(to_py2(py, &euler::rotation(&vector::<3>(theta, "angles")?)))
+    to_py2_finite(
+        py,
+        &euler::rotation(&vector::<3>(theta, "angles")?),
+        "euler_rotation",
+        "angles",
+    )
 }
 
 #[pyfunction]
@@ -73,10 +78,12 @@ pub fn euler_transformation<'py>(
     py: Python<'py>,
     theta: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    Ok(to_py2(
+    to_py2_finite(
         py,
         &euler::transformation(&vector::<3>(theta, "angles")?).py()?,
-    ))
+        "euler_transformation",
+        "angles",
+    )
 }
 
 #[pyfunction]
@@ -84,10 +91,12 @@ pub fn euler_transformation_inverse<'py>(
     py: Python<'py>,
     theta: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    Ok(to_py2(
+    to_py2_finite(
         py,
         &euler::transformation_inverse(&vector::<3>(theta, "angles")?),
-    ))
+        "euler_transformation_inverse",
+        "angles",
+    )
 }
 
 #[pyfunction]
@@ -95,10 +104,12 @@ pub fn euler_jacobian<'py>(
     py: Python<'py>,
     eta: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    Ok(to_py2(
+    to_py2_finite(
         py,
         &euler::jacobian(&vector::<6>(eta, "eta")?).py()?,
-    ))
+        "euler_jacobian",
+        "eta",
+    )
 }
 
 #[pyfunction]
@@ -106,10 +117,12 @@ pub fn euler_jacobian_inverse<'py>(
     py: Python<'py>,
     eta: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    Ok(to_py2(
+    to_py2_finite(
         py,
         &euler::jacobian_inverse(&vector::<6>(eta, "eta")?),
-    ))
+        "euler_jacobian_inverse",
+        "eta",
+    )
 }
 
 #[pyfunction]
@@ -119,7 +132,12 @@ pub fn euler_eta_dot<'py>(
     nu: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let (e, n) = (vector::<6>(eta, "eta")?, vector::<6>(nu, "nu")?);
-    Ok(to_py1(py, &euler::eta_dot(&e, &n).py()?))
+    to_py1_finite(
+        py,
+        &euler::eta_dot(&e, &n).py()?,
+        "euler_eta_dot",
+        "eta and nu",
+    )
 }
 
 #[pyfunction]
@@ -129,7 +147,12 @@ pub fn euler_body_velocity<'py>(
     eta_dot: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let (e, d) = (vector::<6>(eta, "eta")?, vector::<6>(eta_dot, "eta_dot")?);
-    Ok(to_py1(py, &euler::body_velocity(&e, &d)))
+    to_py1_finite(
+        py,
+        &euler::body_velocity(&e, &d),
+        "euler_body_velocity",
+        "eta and eta_dot",
+    )
 }
 
 #[pyfunction]
@@ -137,7 +160,12 @@ pub fn euler_from_rotation<'py>(
     py: Python<'py>,
     r: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    Ok(to_py1(py, &euler::from_rotation(&matrix::<3, 3>(r, "R")?)))
+    to_py1_finite(
+        py,
+        &euler::from_rotation(&matrix::<3, 3>(r, "R")?),
+        "euler_from_rotation",
+        "R",
+    )
 }
 
 #[pyfunction]
@@ -145,7 +173,12 @@ pub fn quat_rotation<'py>(
     py: Python<'py>,
     q: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    Ok(to_py2(py, &quaternion::rotation(&unit_quaternion(q, "q")?)))
+    to_py2_finite(
+        py,
+        &quaternion::rotation(&unit_quaternion(q, "q")?),
+        "quat_rotation",
+        "q",
+    )
 }
 
 #[pyfunction]
@@ -153,10 +186,12 @@ pub fn quat_transformation<'py>(
     py: Python<'py>,
     q: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    Ok(to_py2(
+    to_py2_finite(
         py,
         &quaternion::transformation(&unit_quaternion(q, "q")?),
-    ))
+        "quat_transformation",
+        "q",
+    )
 }
 
 #[pyfunction]
@@ -166,10 +201,12 @@ pub fn quat_derivative<'py>(
     omega: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let q = unit_quaternion(q, "q")?;
-    Ok(to_py1(
+    to_py1_finite(
         py,
         &quaternion::derivative(&q, &vector::<3>(omega, "omega")?),
-    ))
+        "quat_derivative",
+        "q and omega",
+    )
 }
 
 #[pyfunction]
@@ -179,10 +216,12 @@ pub fn quat_angular_velocity<'py>(
     q_dot: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let q = unit_quaternion(q, "q")?;
-    Ok(to_py1(
+    to_py1_finite(
         py,
         &quaternion::angular_velocity(&q, &vector::<4>(q_dot, "q_dot")?),
-    ))
+        "quat_angular_velocity",
+        "q and q_dot",
+    )
 }
 
 #[pyfunction]
@@ -190,7 +229,12 @@ pub fn quat_jacobian<'py>(
     py: Python<'py>,
     q: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    Ok(to_py2(py, &quaternion::jacobian(&unit_quaternion(q, "q")?)))
+    to_py2_finite(
+        py,
+        &quaternion::jacobian(&unit_quaternion(q, "q")?),
+        "quat_jacobian",
+        "q",
+    )
 }
 
 #[pyfunction]
@@ -205,7 +249,12 @@ pub fn quat_eta_dot<'py>(
         &PyArray1::from_slice(eta.py(), &e.as_slice()[3..7]).into_any(),
         "eta[3:7]",
     )?;
-    Ok(to_py1(py, &quaternion::eta_dot(&e, &n).py()?))
+    to_py1_finite(
+        py,
+        &quaternion::eta_dot(&e, &n).py()?,
+        "quat_eta_dot",
+        "eta and nu",
+    )
 }
 
 #[pyfunction]
@@ -221,7 +270,7 @@ pub fn quat_from_euler<'py>(
     } else {
         quaternion::from_euler_half_angles(&a)
     };
-    Ok(to_py1(py, &quaternion::to_array(&q)))
+    to_py1_finite(py, &quaternion::to_array(&q), "quat_from_euler", "angles")
 }
 
 #[pyfunction]
@@ -229,7 +278,12 @@ pub fn quat_to_euler<'py>(
     py: Python<'py>,
     q: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    Ok(to_py1(py, &quaternion::to_euler(&unit_quaternion(q, "q")?)))
+    to_py1_finite(
+        py,
+        &quaternion::to_euler(&unit_quaternion(q, "q")?),
+        "quat_to_euler",
+        "q",
+    )
 }
 
 #[pyfunction]
@@ -238,7 +292,7 @@ pub fn quat_from_rotation<'py>(
     r: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let q = quaternion::from_rotation(&matrix::<3, 3>(r, "R")?).py()?;
-    Ok(to_py1(py, &quaternion::to_array(&q)))
+    to_py1_finite(py, &quaternion::to_array(&q), "quat_from_rotation", "R")
 }
 
 #[pyfunction]
@@ -248,7 +302,7 @@ pub fn quat_product<'py>(
     q2: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let p = quaternion::product(&unit_quaternion(q1, "q1")?, &unit_quaternion(q2, "q2")?);
-    Ok(to_py1(py, &quaternion::to_array(&p)))
+    to_py1_finite(py, &quaternion::to_array(&p), "quat_product", "q1 and q2")
 }
 
 #[pyfunction]
@@ -257,7 +311,7 @@ pub fn quat_canonical<'py>(
     q: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let q = quaternion::canonical(&unit_quaternion(q, "q")?);
-    Ok(to_py1(py, &quaternion::to_array(&q)))
+    to_py1_finite(py, &quaternion::to_array(&q), "quat_canonical", "q")
 }
 
 #[pyfunction]
@@ -267,7 +321,12 @@ pub fn quat_attitude_error<'py>(
     q_d: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let e = quaternion::attitude_error(&unit_quaternion(q, "q")?, &unit_quaternion(q_d, "q_d")?);
-    Ok(to_py1(py, &quaternion::to_array(&e)))
+    to_py1_finite(
+        py,
+        &quaternion::to_array(&e),
+        "quat_attitude_error",
+        "q and q_d",
+    )
 }
 
 #[pyfunction]
@@ -280,10 +339,12 @@ pub fn quat_attitude_error_derivative<'py>(
     let qe = unit_quaternion(q_error, "q_error")?;
     let w: Vector3<f64> = vector(omega, "omega")?;
     let wd: Vector3<f64> = vector(omega_d, "omega_d")?;
-    Ok(to_py1(
+    to_py1_finite(
         py,
         &quaternion::attitude_error_derivative(&qe, &w, &wd),
-    ))
+        "quat_attitude_error_derivative",
+        "q_error, omega and omega_d",
+    )
 }
 
 #[pyfunction]
@@ -291,10 +352,12 @@ pub fn quat_rate_matrix<'py>(
     py: Python<'py>,
     omega: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    Ok(to_py2(
+    to_py2_finite(
         py,
         &quaternion::rate_matrix(&vector::<3>(omega, "omega")?),
-    ))
+        "quat_rate_matrix",
+        "omega",
+    )
 }
 
 /// Registers the functions of this file.

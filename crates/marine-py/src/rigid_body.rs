@@ -9,7 +9,7 @@ use marine_core::rigid_body::{self, CoriolisForm, RigidBody};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 
-use crate::convert::{IntoPy, marine_err, matrix, scalar, to_py1, to_py2, vector};
+use crate::convert::{IntoPy, RealArg, marine_err, matrix, scalar, to_py1, to_py2, vector};
 
 /// The parametrisations of `C_RB(ν)` by their Python names, in the order of `CoriolisForm::ALL`.
 const FORMS: [(&str, CoriolisForm); 5] = [
@@ -89,10 +89,11 @@ fn body_arrays<'py>(py: Python<'py>, b: &RigidBody<f64>) -> BodyArrays<'py> {
 #[pyfunction]
 pub fn rigid_body_new<'py>(
     py: Python<'py>,
-    mass: f64,
+    mass: RealArg,
     r_g: &Bound<'py, PyAny>,
     inertia_cg: &Bound<'py, PyAny>,
 ) -> PyResult<BodyArrays<'py>> {
+    let mass = mass.get("mass")?;
     Ok(body_arrays(py, &body(mass, r_g, inertia_cg)?))
 }
 
@@ -100,10 +101,11 @@ pub fn rigid_body_new<'py>(
 #[pyfunction]
 pub fn rigid_body_from_inertia_co<'py>(
     py: Python<'py>,
-    mass: f64,
+    mass: RealArg,
     r_g: &Bound<'py, PyAny>,
     inertia_co: &Bound<'py, PyAny>,
 ) -> PyResult<BodyArrays<'py>> {
+    let mass = mass.get("mass")?;
     let (m, r, i) = params(mass, r_g, inertia_co, "inertia_co")?;
     Ok(body_arrays(py, &RigidBody::from_inertia_co(m, r, i).py()?))
 }
@@ -112,12 +114,13 @@ pub fn rigid_body_from_inertia_co<'py>(
 #[pyo3(signature = (mass, r_g, inertia_cg, nu, form_name = "sagatun_fossen"))]
 pub fn rigid_body_coriolis<'py>(
     py: Python<'py>,
-    mass: f64,
+    mass: RealArg,
     r_g: &Bound<'py, PyAny>,
     inertia_cg: &Bound<'py, PyAny>,
     nu: &Bound<'py, PyAny>,
     form_name: &str,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let mass = mass.get("mass")?;
     let b = body(mass, r_g, inertia_cg)?;
     let nu = vector::<6>(nu, "nu")?;
     Ok(to_py2(py, &b.coriolis(&nu, form(form_name)?)))
@@ -126,11 +129,12 @@ pub fn rigid_body_coriolis<'py>(
 #[pyfunction]
 pub fn rigid_body_coriolis_force<'py>(
     py: Python<'py>,
-    mass: f64,
+    mass: RealArg,
     r_g: &Bound<'py, PyAny>,
     inertia_cg: &Bound<'py, PyAny>,
     nu: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let mass = mass.get("mass")?;
     let b = body(mass, r_g, inertia_cg)?;
     Ok(to_py1(py, &b.coriolis_force(&vector::<6>(nu, "nu")?)))
 }
@@ -138,12 +142,13 @@ pub fn rigid_body_coriolis_force<'py>(
 #[pyfunction]
 pub fn rigid_body_forces<'py>(
     py: Python<'py>,
-    mass: f64,
+    mass: RealArg,
     r_g: &Bound<'py, PyAny>,
     inertia_cg: &Bound<'py, PyAny>,
     nu: &Bound<'py, PyAny>,
     nu_dot: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let mass = mass.get("mass")?;
     let b = body(mass, r_g, inertia_cg)?;
     let (nu, nu_dot) = (vector::<6>(nu, "nu")?, vector::<6>(nu_dot, "nu_dot")?);
     Ok(to_py1(py, &b.forces(&nu, &nu_dot)))
@@ -151,11 +156,12 @@ pub fn rigid_body_forces<'py>(
 
 #[pyfunction]
 pub fn rigid_body_kinetic_energy(
-    mass: f64,
+    mass: RealArg,
     r_g: &Bound<'_, PyAny>,
     inertia_cg: &Bound<'_, PyAny>,
     nu: &Bound<'_, PyAny>,
 ) -> PyResult<f64> {
+    let mass = mass.get("mass")?;
     let b = body(mass, r_g, inertia_cg)?;
     Ok(b.kinetic_energy(&vector::<6>(nu, "nu")?))
 }
@@ -164,10 +170,11 @@ pub fn rigid_body_kinetic_energy(
 #[pyfunction]
 pub fn rigid_body_in_principal_axes<'py>(
     py: Python<'py>,
-    mass: f64,
+    mass: RealArg,
     r_g: &Bound<'py, PyAny>,
     inertia_cg: &Bound<'py, PyAny>,
 ) -> PyResult<VecMatMat<'py>> {
+    let mass = mass.get("mass")?;
     let (p, r) = body(mass, r_g, inertia_cg)?.in_principal_axes().py()?;
     Ok((
         to_py1(py, p.r_g()),
@@ -179,10 +186,11 @@ pub fn rigid_body_in_principal_axes<'py>(
 #[pyfunction]
 pub fn rigid_body_diagonalising_origin<'py>(
     py: Python<'py>,
-    mass: f64,
+    mass: RealArg,
     r_g: &Bound<'py, PyAny>,
     inertia_cg: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let mass = mass.get("mass")?;
     let r = body(mass, r_g, inertia_cg)?.diagonalising_origin().py()?;
     Ok(to_py1(py, &r))
 }
@@ -191,11 +199,12 @@ pub fn rigid_body_diagonalising_origin<'py>(
 #[pyfunction]
 pub fn rigid_body_at_point<'py>(
     py: Python<'py>,
-    mass: f64,
+    mass: RealArg,
     r_g: &Bound<'py, PyAny>,
     inertia_cg: &Bound<'py, PyAny>,
     r_p: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let mass = mass.get("mass")?;
     let moved = body(mass, r_g, inertia_cg)?
         .at_point(&vector::<3>(r_p, "r_p")?)
         .py()?;
@@ -216,10 +225,11 @@ pub fn rigid_body_principal_axes<'py>(
 #[pyfunction]
 pub fn rigid_body_mass_matrix<'py>(
     py: Python<'py>,
-    mass: f64,
+    mass: RealArg,
     r_g: &Bound<'py, PyAny>,
     inertia_co: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let mass = mass.get("mass")?;
     let (m, r, i) = params(mass, r_g, inertia_co, "inertia_co")?;
     Ok(to_py2(py, &rigid_body::mass_matrix(m, &r, &i)))
 }
@@ -229,12 +239,13 @@ pub fn rigid_body_mass_matrix<'py>(
 #[pyo3(signature = (mass, r_g, inertia_co, nu, form_name = "sagatun_fossen"))]
 pub fn rigid_body_coriolis_matrix<'py>(
     py: Python<'py>,
-    mass: f64,
+    mass: RealArg,
     r_g: &Bound<'py, PyAny>,
     inertia_co: &Bound<'py, PyAny>,
     nu: &Bound<'py, PyAny>,
     form_name: &str,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let mass = mass.get("mass")?;
     let (m, r, i) = params(mass, r_g, inertia_co, "inertia_co")?;
     let nu = vector::<6>(nu, "nu")?;
     Ok(to_py2(
@@ -252,9 +263,10 @@ pub fn rigid_body_form_is_linear_velocity_independent(form_name: &str) -> PyResu
 #[pyfunction]
 pub fn rigid_body_inertia_from_radii_of_gyration<'py>(
     py: Python<'py>,
-    mass: f64,
+    mass: RealArg,
     radii: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let mass = mass.get("mass")?;
     let r = vector::<3>(radii, "radii")?;
     Ok(to_py2(
         py,
@@ -265,10 +277,11 @@ pub fn rigid_body_inertia_from_radii_of_gyration<'py>(
 #[pyfunction]
 pub fn rigid_body_parallel_axis<'py>(
     py: Python<'py>,
-    mass: f64,
+    mass: RealArg,
     r_g: &Bound<'py, PyAny>,
     inertia_cg: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let mass = mass.get("mass")?;
     let (m, r, i) = params(mass, r_g, inertia_cg, "inertia_cg")?;
     Ok(to_py2(py, &rigid_body::parallel_axis(m, &r, &i)))
 }
@@ -276,10 +289,11 @@ pub fn rigid_body_parallel_axis<'py>(
 #[pyfunction]
 pub fn rigid_body_parallel_axis_inverse<'py>(
     py: Python<'py>,
-    mass: f64,
+    mass: RealArg,
     r_g: &Bound<'py, PyAny>,
     inertia_co: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let mass = mass.get("mass")?;
     let (m, r, i) = params(mass, r_g, inertia_co, "inertia_co")?;
     Ok(to_py2(py, &rigid_body::parallel_axis_inverse(m, &r, &i)))
 }
@@ -307,12 +321,13 @@ pub fn system_matrix_to_point<'py>(
 #[pyfunction]
 pub fn rigid_body_forces_component_form<'py>(
     py: Python<'py>,
-    mass: f64,
+    mass: RealArg,
     r_g: &Bound<'py, PyAny>,
     inertia_co: &Bound<'py, PyAny>,
     nu: &Bound<'py, PyAny>,
     nu_dot: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let mass = mass.get("mass")?;
     let (m, r, i) = params(mass, r_g, inertia_co, "inertia_co")?;
     let (nu, nu_dot) = (vector::<6>(nu, "nu")?, vector::<6>(nu_dot, "nu_dot")?);
     Ok(to_py1(

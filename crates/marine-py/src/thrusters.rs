@@ -15,10 +15,17 @@ use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
 
-use crate::convert::{IntoPy, array, dvector, marine_err, scalar, to_py1, to_py2, vector};
+use crate::convert::{
+    IntoPy, RealArg, array, dvector, finite_result, marine_err, scalar, to_py1, to_py1_finite,
+    to_py2, to_py2_finite, vector,
+};
 
 /// The most thrusters the const-generic allocation is compiled for.
 pub const MAX_THRUSTERS: usize = 12;
+
+/// The most entries of `kinds` in `thrusters_configuration_matrix_3dof` (2²⁰): an endless
+/// iterable raises `MarineError` instead of filling the memory.
+const MAX_KINDS: usize = 1 << 20;
 
 /// Calls `$f::<N>(args…)` for the run-time `N = $n` in `1..=12`; `$name` names the matrix in
 /// the error for other `N`.
@@ -128,16 +135,18 @@ pub fn thruster_column<'py>(
         vector(direction, "direction")?,
     )
     .py()?;
-    Ok(to_py1(py, &t.column()))
+    to_py1_finite(py, &t.column(), "thruster_column", "position and direction")
 }
 
 /// The unit direction `e = [cos β cos α, cos β sin α, −sin β]` of `Thruster::from_angles`.
 #[pyfunction]
 pub fn thruster_direction_from_angles<'py>(
     py: Python<'py>,
-    azimuth: f64,
-    elevation: f64,
+    azimuth: RealArg,
+    elevation: RealArg,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let azimuth = azimuth.get("azimuth")?;
+    let elevation = elevation.get("elevation")?;
     let t = Thruster::from_angles(Vector3::zeros(), azimuth, elevation).py()?;
     Ok(to_py1(py, t.direction()))
 }
@@ -164,6 +173,11 @@ pub fn thrusters_configuration_matrix<'py>(
             Thruster::new(*ri, *ei).map_err(|err| marine_err(format!("thruster {i}: {err}")))?;
         b.set_column(i, &t.column());
     }
+    finite_result(
+        b.iter(),
+        "thrusters_configuration_matrix",
+        "positions and directions",
+    )?;
     Ok(to_py2_dyn(py, &b))
 }
 
@@ -177,11 +191,23 @@ fn kind(item: &Bound<'_, PyAny>, i: usize) -> PyResult<ThrusterKind<f64>> {
             ))),
         };
     }
-    let a: f64 = item.extract().map_err(|_| {
+    let wrong = || {
         marine_err(format!(
             "kinds[{i}] must be 'main', 'tunnel' or an azimuth angle (rad), got {}",
             item.repr().map(|r| r.to_string()).unwrap_or_default()
         ))
+    };
+    // A real number (not a bool); an exception other than a wrong type or range (a
+    // KeyboardInterrupt raised by `__float__`) propagates unchanged.
+    let a = item.extract::<RealArg>()?.get_any("kind").map_err(|e| {
+        let py = item.py();
+        if e.is_instance_of::<pyo3::exceptions::PyTypeError>(py)
+            || e.is_instance_of::<pyo3::exceptions::PyValueError>(py)
+        {
+            wrong()
+        } else {
+            e
+        }
     })?;
     Ok(ThrusterKind::Azimuth(scalar(a, &format!("kinds[{i}]"))?))
 }
@@ -200,12 +226,28 @@ pub fn thrusters_configuration_matrix_3dof<'py>(
             "kinds must be a sequence of 'main', 'tunnel' or azimuth angles, got a string",
         ));
     }
-    let kinds: Vec<ThrusterKind<f64>> = kinds
-        .try_iter()
-        .map_err(|_| marine_err("kinds must be a sequence of 'main', 'tunnel' or azimuth angles"))?
-        .enumerate()
-        .map(|(i, item)| kind(&item?, i))
-        .collect::<PyResult<_>>()?;
+    let mut list: Vec<ThrusterKind<f64>> = Vec::new();
+    let items = kinds.try_iter().map_err(|e| {
+        if e.is_instance_of::<pyo3::exceptions::PyTypeError>(py) {
+            marine_err("kinds must be a sequence of 'main', 'tunnel' or azimuth angles")
+        } else {
+            e
+        }
+    })?;
+    for (i, item) in items.enumerate() {
+        // A bounded loop over a user iterable: an endless generator stops at the limit, and
+        // Ctrl-C interrupts a long one.
+        if i >= MAX_KINDS {
+            return Err(marine_err(format!(
+                "kinds must have at most {MAX_KINDS} entries (thrusters)"
+            )));
+        }
+        if i % 4096 == 4095 {
+            py.check_signals()?;
+        }
+        list.push(kind(&item?, i)?);
+    }
+    let kinds = list;
     let (lx, ly) = (dvector(l_x, "l_x")?, dvector(l_y, "l_y")?);
     let n = kinds.len();
     for (name, v) in [("l_x", &lx), ("l_y", &ly)] {
@@ -220,6 +262,11 @@ pub fn thrusters_configuration_matrix_3dof<'py>(
     for (i, k) in kinds.iter().enumerate() {
         b.set_column(i, &k.column_3dof(lx[i], ly[i]));
     }
+    finite_result(
+        b.iter(),
+        "thrusters_configuration_matrix_3dof",
+        "kinds, l_x and l_y",
+    )?;
     Ok(to_py2_dyn(py, &b))
 }
 
@@ -268,7 +315,12 @@ fn bk_n<'py, const N: usize>(
     data: &[f64],
     k: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    Ok(to_py2(py, &configuration::<N>(data, k)?.matrix_bk()))
+    to_py2_finite(
+        py,
+        &configuration::<N>(data, k)?.matrix_bk(),
+        "thrusters_matrix_bk",
+        "B and k",
+    )
 }
 
 /// Validates `(B, k)` and returns `B K` (N or N·m per unit command).
@@ -290,7 +342,12 @@ fn tau_n<'py, const N: usize>(
     u: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let c = configuration::<N>(data, k)?;
-    Ok(to_py1(py, &c.tau(&vector::<N>(u, "u")?)))
+    to_py1_finite(
+        py,
+        &c.tau(&vector::<N>(u, "u")?),
+        "thrusters_tau",
+        "B, u and k",
+    )
 }
 
 /// `τ = B K u` (N, N·m).
@@ -349,6 +406,11 @@ fn analysis_n<'py, const N: usize>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let a = allocation::<N>(data, k, w, rcond)?;
     let d = PyDict::new(py);
+    finite_result(
+        a.pseudo_inverse().iter().chain(a.singular_values().iter()),
+        "thrusters_allocation",
+        "B, k and w",
+    )?;
     let report = a.report();
     d.set_item("pseudo_inverse", to_py2(py, a.pseudo_inverse()))?;
     d.set_item("singular_values", to_py1(py, a.singular_values()))?;
@@ -379,8 +441,9 @@ pub fn thrusters_allocation<'py>(
     b: &Bound<'py, PyAny>,
     k: Option<&Bound<'py, PyAny>>,
     w: Option<&Bound<'py, PyAny>>,
-    rcond: Option<f64>,
+    rcond: Option<RealArg>,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let rcond = RealArg::opt(rcond, "rcond")?;
     let (n, data) = wide_matrix(b, "B", 6)?;
     dispatch!("B", n, analysis_n(py, &data, k, w, rcond))
 }
@@ -403,6 +466,11 @@ fn allocate_n<'py, const N: usize>(
     if exact {
         a.allocate_exact(&tau).py()?;
     }
+    finite_result(
+        u.iter().chain(r.iter()),
+        "thrusters_allocate",
+        "B, tau, k and w",
+    )?;
     Ok((to_py1(py, &u), to_py1(py, &r)))
 }
 
@@ -417,9 +485,10 @@ pub fn thrusters_allocate<'py>(
     tau: &Bound<'py, PyAny>,
     k: Option<&Bound<'py, PyAny>>,
     w: Option<&Bound<'py, PyAny>>,
-    rcond: Option<f64>,
+    rcond: Option<RealArg>,
     exact: bool,
 ) -> PyResult<Allocated<'py>> {
+    let rcond = RealArg::opt(rcond, "rcond")?;
     let (n, data) = wide_matrix(b, "B", 6)?;
     dispatch!("B", n, allocate_n(py, &data, tau, k, w, rcond, exact))
 }
