@@ -44,7 +44,7 @@ def _broadcast3(
     arrays = []
     for name, a in zip(names, args):
         v = np.asarray(a)
-        if v.dtype.kind not in "biuf":
+        if v.dtype.kind not in "iuf":  # bools are not numbers
             raise MarineError(f"{name} must be a real number or array, got dtype {v.dtype}")
         arrays.append(v.astype(np.float64))
     try:
