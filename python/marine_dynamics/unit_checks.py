@@ -90,8 +90,8 @@ def check_direction(name: str, value: Any, stacklevel: int = 2) -> None:
     """Reports a direction ``value`` (rad) outside ``[-2 pi, 2 pi]``: probably degrees."""
     try:
         v = float(value)
-    except (TypeError, ValueError):
-        return  # the callee reports wrong types
+    except (TypeError, ValueError, OverflowError):
+        return  # the callee reports wrong types and integers beyond the float64 range
     if math.isfinite(v) and abs(v) > 2.0 * math.pi:
         _report(
             f"{name} = {v} rad is outside [-2 pi, 2 pi]: degrees passed as radians? "
@@ -148,7 +148,7 @@ def check_shaft_vector(shafts: tuple[tuple[int, float], ...], u: Any, stacklevel
     for i, lim in shafts:
         try:
             v = abs(float(u[i]))
-        except (TypeError, ValueError, IndexError, KeyError):
+        except (TypeError, ValueError, OverflowError, IndexError, KeyError):
             return  # the simulator reports a malformed u
         if v > SHAFT_FACTOR * lim and math.isfinite(v):
             _report(_shaft_message(i, v, lim), stacklevel + 1)

@@ -227,8 +227,8 @@ ROT45 = [0.0, 0.0, math.pi / 4]
             "euler_body_velocity",
         ),
         (
-            lambda: quaternion.derivative(quaternion.from_euler(ROT45), [BIG, BIG, BIG]),
-            "quat_derivative",
+            lambda: quaternion.angular_velocity(quaternion.from_euler(ROT45), [BIG, 0, 0, -BIG]),
+            "quat_angular_velocity",
         ),
         (lambda: thrusters.column([BIG, BIG, 0.0], [1.0, -1.0, 0.0]), "thruster_column"),
         (
@@ -236,7 +236,7 @@ ROT45 = [0.0, 0.0, math.pi / 4]
             "thrusters_configuration_matrix",
         ),
         (
-            lambda: thrusters.configuration_matrix_3dof([0.0, 0.0], [BIG, BIG], [-BIG, -BIG]),
+            lambda: thrusters.configuration_matrix_3dof([1.0, 1.0], [BIG, BIG], [-BIG, -BIG]),
             "thrusters_configuration_matrix_3dof",
         ),
         (
@@ -304,7 +304,7 @@ def test_exceptions_in_user_objects_propagate(exc: type[BaseException]) -> None:
     with pytest.raises(exc, match="from __float__"):
         thrusters.configuration_matrix_3dof([HostileInt(1)], [0.0], [0.0])
     with pytest.raises(exc, match="from __float__"):
-        damping.cross_flow_drag(1.0, 0.5, 0.1, np.zeros(6), model=HostileInt(1))
+        hydrodynamics.cross_flow_drag(1.0, 0.5, 0.1, np.zeros(6), model=HostileInt(1))
     with pytest.raises(exc, match="from __iter__"):
         thrusters.configuration_matrix_3dof(HostileIterable(), [0.0], [0.0])
 
@@ -325,4 +325,17 @@ def test_endless_thruster_kinds_are_bounded() -> None:
 
 def test_cross_flow_drag_model_rejects_bool() -> None:
     with pytest.raises(MarineError, match="model must be"):
-        damping.cross_flow_drag(1.0, 0.5, 0.1, np.zeros(6), model=True)
+        hydrodynamics.cross_flow_drag(1.0, 0.5, 0.1, np.zeros(6), model=True)
+
+
+def test_unit_checks_let_huge_integers_reach_the_argument_checks() -> None:
+    # The rpm/degree checks run before the native call: a huge integer must not escape from
+    # them as OverflowError.
+    with unit_checks.unit_checks("warn"):
+        with pytest.raises(MarineError, match="azimuth"):
+            thrusters.direction_from_angles(HUGE, 0.0)
+        with pytest.raises(MarineError, match="direction"):
+            current.current_velocity_ned(1.0, -HUGE)
+        sim = md.Simulator(md.models.remus100(), 0.1)
+        with pytest.raises(MarineError):
+            sim.step(np.zeros(sim.n_x), [0.0, 0.0, HUGE])
