@@ -339,3 +339,38 @@ def test_unit_checks_let_huge_integers_reach_the_argument_checks() -> None:
         sim = md.Simulator(md.models.remus100(), 0.1)
         with pytest.raises(MarineError):
             sim.step(np.zeros(sim.n_x), [0.0, 0.0, HUGE])
+
+
+def test_long_ballast_simulation_answers_ctrl_c() -> None:
+    # 10^7 steps with 8 tanks and 6 pumps take seconds; Ctrl-C (here interrupt_main, 0.3 s in)
+    # must stop the call within a fraction of that, not when the loop ends. A fresh interpreter
+    # ends the abandoned worker thread with it.
+    code = """
+        import _thread, sys, threading, time
+        import numpy as np
+        from marine_dynamics import ballast
+        n, m = 8, 6
+        pos = np.c_[np.linspace(-20, 20, n), np.tile([-15.0, 15.0], n // 2), np.full(n, 10.0)]
+        flow = np.zeros((n, m))
+        for j in range(m):
+            flow[j, j], flow[j + 1, j] = 1.0, -1.0
+        args = (pos, np.ones(n), np.full(n, 5.0), np.tile([10.0, 1.0, 0.63], (m, 1)), flow,
+                np.diag([1e6, 1e8, 1e8]), np.ones((3, 3)), np.ones(n), np.zeros(3))
+        t = time.perf_counter()
+        ballast.simulate(*args, steps=10**5, dt=0.01)
+        per_step = (time.perf_counter() - t) / 10**5
+        threading.Timer(0.3, _thread.interrupt_main).start()
+        t = time.perf_counter()
+        try:
+            ballast.simulate(*args, steps=10**7, dt=0.01)
+        except KeyboardInterrupt:
+            print("interrupted", time.perf_counter() - t, per_step * 10**7)
+            sys.stdout.flush()
+    """
+    r = subprocess.run(
+        [sys.executable, "-c", textwrap.dedent(code)], capture_output=True, text=True, timeout=300
+    )
+    assert r.returncode == 0, r.stderr
+    word, waited, full = r.stdout.split()
+    assert word == "interrupted"
+    assert float(waited) < max(2.0, 0.5 * float(full)), r.stdout

@@ -146,16 +146,18 @@ pub fn ballast_force<'py>(
     Ok(PyArray1::from_vec(py, g))
 }
 
-struct SimArgs<'a> {
-    positions: &'a DMatrix<f64>,
-    areas: &'a [f64],
-    max_volumes: &'a [f64],
-    pumps: &'a DMatrix<f64>,
-    l: &'a DMatrix<f64>,
+/// The arguments of one simulation, owned: the loop runs on a worker thread (see
+/// [`ballast_simulate`]).
+struct SimArgs {
+    positions: DMatrix<f64>,
+    areas: Vec<f64>,
+    max_volumes: Vec<f64>,
+    pumps: DMatrix<f64>,
+    l: DMatrix<f64>,
     g_r: Matrix3<f64>,
     gains: Matrix3<f64>,
-    volumes0: &'a [f64],
-    flows0: &'a [f64],
+    volumes0: Vec<f64>,
+    flows0: Vec<f64>,
     eta_d: Vector3<f64>,
     w_r: Vector3<f64>,
     dt: f64,
@@ -164,14 +166,52 @@ struct SimArgs<'a> {
     env: marine_core::Environment<f64>,
 }
 
-/// The largest `steps` of one `ballast_simulate` call (10⁷ RK4 steps, about a second): the loop
-/// runs with the GIL released, and a cap keeps a call from running for hours.
+/// The largest `steps` of one `ballast_simulate` call (10⁷ RK4 steps, up to about ten seconds
+/// with 8 tanks and 6 pumps): a cap keeps a call from running for hours, and the loop runs on a
+/// worker thread while the calling thread waits with the GIL released and answers Ctrl-C.
 const MAX_STEPS: usize = 10_000_000;
+
+/// Up to this many steps (well under a second) run on the calling thread with the GIL released;
+/// longer runs go to a worker thread (see [`interruptible`]).
+const SIGNAL_STEPS: usize = 100_000;
+
+/// Runs `run` on a worker thread while this thread waits with the GIL released, checking for
+/// signals every 50 ms: Ctrl-C raises `KeyboardInterrupt` at once (the abandoned worker ends
+/// by itself within the step cap, its result dropped).
+fn interruptible<T: Send + 'static>(
+    py: Python<'_>,
+    run: impl FnOnce() -> PyResult<T> + Send + 'static,
+) -> PyResult<T> {
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::Builder::new()
+        .name("ballast_simulate".into())
+        .spawn(move || {
+            let _ = tx.send(run());
+        })
+        .map_err(|e| marine_err(format!("ballast_simulate: cannot start a thread: {e}")))?;
+    let mut rx = rx;
+    loop {
+        // The receiver is moved in and out (it is `Send`, not `Sync`).
+        let (got, back) = py.detach(move || {
+            let got = rx.recv_timeout(std::time::Duration::from_millis(50));
+            (got, rx)
+        });
+        rx = back;
+        match got {
+            Ok(r) => return r,
+            Err(std::sync::mpsc::RecvTimeoutError::Timeout) => py.check_signals()?,
+            Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => {
+                return Err(marine_err("ballast_simulate: the simulation thread failed"));
+            }
+        }
+    }
+}
 
 type SimOut = (Vec<f64>, Vec<f64>, [f64; 3], [f64; 3], &'static str);
 
-fn simulate_nm<const N: usize, const M: usize>(a: &SimArgs<'_>) -> PyResult<SimOut> {
-    let sys = BallastSystem::new(tanks::<N>(a.positions, a.areas, a.max_volumes)?, &a.env).py()?;
+fn simulate_nm<const N: usize, const M: usize>(a: &SimArgs) -> PyResult<SimOut> {
+    let sys =
+        BallastSystem::new(tanks::<N>(&a.positions, &a.areas, &a.max_volumes)?, &a.env).py()?;
     let mut pumps = [Pump::new(1.0, 1.0, 1.0).py()?; M];
     for (j, p) in pumps.iter_mut().enumerate() {
         *p = Pump::new(a.pumps[(j, 0)], a.pumps[(j, 1)], a.pumps[(j, 2)]).py()?;
@@ -184,8 +224,8 @@ fn simulate_nm<const N: usize, const M: usize>(a: &SimArgs<'_>) -> PyResult<SimO
     ];
     let c = BallastController::new(sys, pumps, l, a.g_r, gains).py()?;
     let state = BallastState {
-        volumes: SVector::<f64, N>::from_column_slice(a.volumes0),
-        flows: SVector::<f64, M>::from_column_slice(a.flows0),
+        volumes: SVector::<f64, N>::from_column_slice(&a.volumes0),
+        flows: SVector::<f64, M>::from_column_slice(&a.flows0),
         integral: Vector3::zeros(),
     };
     let r = c
@@ -288,15 +328,15 @@ pub fn ballast_simulate<'py>(
         None => Vector3::zeros(),
     };
     let args = SimArgs {
-        positions: &pos,
-        areas: &areas,
-        max_volumes: &max_volumes,
-        pumps: &pumps,
-        l: &l,
+        positions: pos,
+        areas,
+        max_volumes,
+        pumps,
+        l,
         g_r: matrix(g_r, "g_r")?,
         gains: matrix(gains, "gains")?,
-        volumes0: &volumes0,
-        flows0: &flows0,
+        volumes0,
+        flows0,
         eta_d: vector(eta_d, "eta_d")?,
         w_r,
         dt,
@@ -304,18 +344,25 @@ pub fn ballast_simulate<'py>(
         tol,
         env,
     };
-    let r = py.detach(|| match n {
+    if !(2..=8).contains(&n) {
+        return Err(marine_err(format!(
+            "the number of tanks must be 2 to 8, got {n}"
+        )));
+    }
+    let run = move || match n {
         2 => by_pumps!(2, m, &args),
         3 => by_pumps!(3, m, &args),
         4 => by_pumps!(4, m, &args),
         5 => by_pumps!(5, m, &args),
         6 => by_pumps!(6, m, &args),
         7 => by_pumps!(7, m, &args),
-        8 => by_pumps!(8, m, &args),
-        n => Err(marine_err(format!(
-            "the number of tanks must be 2 to 8, got {n}"
-        ))),
-    })?;
+        _ => by_pumps!(8, m, &args),
+    };
+    let r = if steps <= SIGNAL_STEPS {
+        py.detach(run)?
+    } else {
+        interruptible(py, run)?
+    };
     let d = PyDict::new(py);
     d.set_item("volumes", PyArray1::from_vec(py, r.0))?;
     d.set_item("flows", PyArray1::from_vec(py, r.1))?;
