@@ -14,6 +14,9 @@ import inspect
 import itertools
 import json
 import math
+import subprocess
+import sys
+import textwrap
 from collections.abc import Callable, Iterator
 from typing import Any
 
