@@ -12,7 +12,7 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::convert::{Count, IntoPy, Real, array, marine_err, matrix, shape_text, vector};
+use crate::convert::{CountArg, IntoPy, RealArg, array, marine_err, matrix, shape_text, vector};
 use crate::hydrostatics::environment;
 
 /// An `(n, k)` array as a dynamic matrix (row-major input), finite.
@@ -98,9 +98,11 @@ pub fn ballast_pretrim<'py>(
     max_volumes: &Bound<'py, PyAny>,
     g_r: &Bound<'py, PyAny>,
     eta_d: &Bound<'py, PyAny>,
-    water_density: Option<f64>,
-    gravity: Option<f64>,
+    water_density: Option<RealArg>,
+    gravity: Option<RealArg>,
 ) -> PyResult<(Bound<'py, PyArray1<f64>>, bool)> {
+    let water_density = RealArg::opt(water_density, "water_density")?;
+    let gravity = RealArg::opt(gravity, "gravity")?;
     let env = environment(water_density, gravity, None)?;
     let pos = table(positions, "positions", 3)?;
     let n = pos.nrows();
@@ -119,9 +121,11 @@ pub fn ballast_force<'py>(
     py: Python<'py>,
     positions: &Bound<'py, PyAny>,
     volumes: &Bound<'py, PyAny>,
-    water_density: Option<f64>,
-    gravity: Option<f64>,
+    water_density: Option<RealArg>,
+    gravity: Option<RealArg>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let water_density = RealArg::opt(water_density, "water_density")?;
+    let gravity = RealArg::opt(gravity, "gravity")?;
     let env = environment(water_density, gravity, None)?;
     let pos = table(positions, "positions", 3)?;
     let n = pos.nrows();
@@ -142,16 +146,18 @@ pub fn ballast_force<'py>(
     Ok(PyArray1::from_vec(py, g))
 }
 
-struct SimArgs<'a> {
-    positions: &'a DMatrix<f64>,
-    areas: &'a [f64],
-    max_volumes: &'a [f64],
-    pumps: &'a DMatrix<f64>,
-    l: &'a DMatrix<f64>,
+/// The arguments of one simulation, owned: the loop runs on a worker thread (see
+/// [`ballast_simulate`]).
+struct SimArgs {
+    positions: DMatrix<f64>,
+    areas: Vec<f64>,
+    max_volumes: Vec<f64>,
+    pumps: DMatrix<f64>,
+    l: DMatrix<f64>,
     g_r: Matrix3<f64>,
     gains: Matrix3<f64>,
-    volumes0: &'a [f64],
-    flows0: &'a [f64],
+    volumes0: Vec<f64>,
+    flows0: Vec<f64>,
     eta_d: Vector3<f64>,
     w_r: Vector3<f64>,
     dt: f64,
@@ -160,14 +166,52 @@ struct SimArgs<'a> {
     env: marine_core::Environment<f64>,
 }
 
-/// The largest `steps` of one `ballast_simulate` call (10⁷ RK4 steps, about a second): the loop
-/// runs with the GIL released, and a cap keeps a call from running for hours.
+/// The largest `steps` of one `ballast_simulate` call (10⁷ RK4 steps, up to about ten seconds
+/// with 8 tanks and 6 pumps): a cap keeps a call from running for hours, and the loop runs on a
+/// worker thread while the calling thread waits with the GIL released and answers Ctrl-C.
 const MAX_STEPS: usize = 10_000_000;
+
+/// Up to this many steps (well under a second) run on the calling thread with the GIL released;
+/// longer runs go to a worker thread (see [`interruptible`]).
+const SIGNAL_STEPS: usize = 100_000;
+
+/// Runs `run` on a worker thread while this thread waits with the GIL released, checking for
+/// signals every 50 ms: Ctrl-C raises `KeyboardInterrupt` at once (the abandoned worker ends
+/// by itself within the step cap, its result dropped).
+fn interruptible<T: Send + 'static>(
+    py: Python<'_>,
+    run: impl FnOnce() -> PyResult<T> + Send + 'static,
+) -> PyResult<T> {
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::Builder::new()
+        .name("ballast_simulate".into())
+        .spawn(move || {
+            let _ = tx.send(run());
+        })
+        .map_err(|e| marine_err(format!("ballast_simulate: cannot start a thread: {e}")))?;
+    let mut rx = rx;
+    loop {
+        // The receiver is moved in and out (it is `Send`, not `Sync`).
+        let (got, back) = py.detach(move || {
+            let got = rx.recv_timeout(std::time::Duration::from_millis(50));
+            (got, rx)
+        });
+        rx = back;
+        match got {
+            Ok(r) => return r,
+            Err(std::sync::mpsc::RecvTimeoutError::Timeout) => py.check_signals()?,
+            Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => {
+                return Err(marine_err("ballast_simulate: the simulation thread failed"));
+            }
+        }
+    }
+}
 
 type SimOut = (Vec<f64>, Vec<f64>, [f64; 3], [f64; 3], &'static str);
 
-fn simulate_nm<const N: usize, const M: usize>(a: &SimArgs<'_>) -> PyResult<SimOut> {
-    let sys = BallastSystem::new(tanks::<N>(a.positions, a.areas, a.max_volumes)?, &a.env).py()?;
+fn simulate_nm<const N: usize, const M: usize>(a: &SimArgs) -> PyResult<SimOut> {
+    let sys =
+        BallastSystem::new(tanks::<N>(&a.positions, &a.areas, &a.max_volumes)?, &a.env).py()?;
     let mut pumps = [Pump::new(1.0, 1.0, 1.0).py()?; M];
     for (j, p) in pumps.iter_mut().enumerate() {
         *p = Pump::new(a.pumps[(j, 0)], a.pumps[(j, 1)], a.pumps[(j, 2)]).py()?;
@@ -180,8 +224,8 @@ fn simulate_nm<const N: usize, const M: usize>(a: &SimArgs<'_>) -> PyResult<SimO
     ];
     let c = BallastController::new(sys, pumps, l, a.g_r, gains).py()?;
     let state = BallastState {
-        volumes: SVector::<f64, N>::from_column_slice(a.volumes0),
-        flows: SVector::<f64, M>::from_column_slice(a.flows0),
+        volumes: SVector::<f64, N>::from_column_slice(&a.volumes0),
+        flows: SVector::<f64, M>::from_column_slice(&a.flows0),
         integral: Vector3::zeros(),
     };
     let r = c
@@ -224,7 +268,7 @@ macro_rules! by_pumps {
 #[pyfunction]
 #[pyo3(signature = (
     positions, areas, max_volumes, pumps, flow_matrix, g_r, gains, volumes0, eta_d,
-    w_r = None, dt = Real(1.0), steps = Count(1000), tol = Real(1e-6), flows0 = None, water_density = None,
+    w_r = None, dt = RealArg::val(1.0), steps = CountArg::Value(1000), tol = RealArg::val(1e-6), flows0 = None, water_density = None,
     gravity = None
 ),
     text_signature = "(positions, areas, max_volumes, pumps, flow_matrix, g_r, gains, volumes0, eta_d, w_r=None, dt=1.0, steps=1000, tol=1e-06, flows0=None, water_density=None, gravity=None)"
@@ -242,15 +286,17 @@ pub fn ballast_simulate<'py>(
     volumes0: &Bound<'py, PyAny>,
     eta_d: &Bound<'py, PyAny>,
     w_r: Option<&Bound<'py, PyAny>>,
-    dt: Real,
-    steps: Count,
-    tol: Real,
+    dt: RealArg,
+    steps: CountArg<'py>,
+    tol: RealArg,
     flows0: Option<&Bound<'py, PyAny>>,
-    water_density: Option<f64>,
-    gravity: Option<f64>,
+    water_density: Option<RealArg>,
+    gravity: Option<RealArg>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let (dt, tol) = (dt.0, tol.0);
-    let steps = steps.at_most("steps", MAX_STEPS)?;
+    let water_density = RealArg::opt(water_density, "water_density")?;
+    let gravity = RealArg::opt(gravity, "gravity")?;
+    let (dt, tol) = (dt.get("dt")?, tol.get("tol")?);
+    let steps = steps.get("steps", MAX_STEPS)?;
     let env = environment(water_density, gravity, None)?;
     let pos = table(positions, "positions", 3)?;
     let n = pos.nrows();
@@ -261,6 +307,12 @@ pub fn ballast_simulate<'py>(
         return Err(marine_err(format!(
             "flow_matrix must have shape ({n}, {m}), got {}",
             shape_text(&ls)
+        )));
+    }
+    if let Some(i) = ld.iter().position(|v| !v.is_finite()) {
+        return Err(marine_err(format!(
+            "flow_matrix must be finite, got {} at flat index {i}",
+            ld[i]
         )));
     }
     let l = DMatrix::from_row_slice(n, m, &ld);
@@ -276,15 +328,15 @@ pub fn ballast_simulate<'py>(
         None => Vector3::zeros(),
     };
     let args = SimArgs {
-        positions: &pos,
-        areas: &areas,
-        max_volumes: &max_volumes,
-        pumps: &pumps,
-        l: &l,
+        positions: pos,
+        areas,
+        max_volumes,
+        pumps,
+        l,
         g_r: matrix(g_r, "g_r")?,
         gains: matrix(gains, "gains")?,
-        volumes0: &volumes0,
-        flows0: &flows0,
+        volumes0,
+        flows0,
         eta_d: vector(eta_d, "eta_d")?,
         w_r,
         dt,
@@ -292,18 +344,25 @@ pub fn ballast_simulate<'py>(
         tol,
         env,
     };
-    let r = py.detach(|| match n {
+    if !(2..=8).contains(&n) {
+        return Err(marine_err(format!(
+            "the number of tanks must be 2 to 8, got {n}"
+        )));
+    }
+    let run = move || match n {
         2 => by_pumps!(2, m, &args),
         3 => by_pumps!(3, m, &args),
         4 => by_pumps!(4, m, &args),
         5 => by_pumps!(5, m, &args),
         6 => by_pumps!(6, m, &args),
         7 => by_pumps!(7, m, &args),
-        8 => by_pumps!(8, m, &args),
-        n => Err(marine_err(format!(
-            "the number of tanks must be 2 to 8, got {n}"
-        ))),
-    })?;
+        _ => by_pumps!(8, m, &args),
+    };
+    let r = if steps <= SIGNAL_STEPS {
+        py.detach(run)?
+    } else {
+        interruptible(py, run)?
+    };
     let d = PyDict::new(py);
     d.set_item("volumes", PyArray1::from_vec(py, r.0))?;
     d.set_item("flows", PyArray1::from_vec(py, r.1))?;
