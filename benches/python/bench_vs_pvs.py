@@ -19,13 +19,19 @@ The cases (PythonVehicleSimulator class -> marine-dynamics builder):
 * ``supply`` -> ``models.supply_propelled()``: six propellers with 1 s lags, 3-DOF.
 * ``torpedo`` -> ``models.torpedo()``: four fin servos and the shaft lag.
 
-The figure is the cost of one step of each library's model; the ratio is printed. Numbers
-depend on the machine and its load: run it on a quiet machine and take the best of repeats.
+The figure is the cost of one step of each library's model. Both sides run in this one process
+with the same numpy, alternately, ``--repeats`` times each; the script prints the machine, its
+load, the numpy version and BLAS configuration variables, then per model the median and the
+spread (min–max) of the repeats on each side and the ratio of the medians. It refuses to run
+with a BLAS thread variable set unless ``--allow-blas-vars`` is given.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
+import platform
+import statistics
 import sys
 import time
 from collections.abc import Callable
@@ -40,14 +46,57 @@ import marine_dynamics as md
 RPM = 2.0 * np.pi / 60.0
 
 
-def best(fn: Callable[[], object], repeats: int) -> float:
-    """The fastest of ``repeats`` runs of ``fn`` (s)."""
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return min(times)
+BLAS_VARS = (
+    "OMP_NUM_THREADS",
+    "OPENBLAS_NUM_THREADS",
+    "MKL_NUM_THREADS",
+    "VECLIB_MAXIMUM_THREADS",
+    "NUMEXPR_NUM_THREADS",
+    "BLIS_NUM_THREADS",
+)
+
+
+def timed(fn: Callable[[], object]) -> float:
+    """The wall time of one run of ``fn`` (s)."""
+    t0 = time.perf_counter()
+    fn()
+    return time.perf_counter() - t0
+
+
+def cpu_model() -> str:
+    """The CPU model from /proc/cpuinfo, or the platform's processor string."""
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
+def header(pvs: Path) -> str:
+    """Where and how the figures were measured."""
+    load = os.getloadavg() if hasattr(os, "getloadavg") else ("?", "?", "?")
+    blas = {v: os.environ[v] for v in BLAS_VARS if v in os.environ}
+    return "\n".join(
+        [
+            f"machine: {cpu_model()}, {os.cpu_count()} logical CPUs, {platform.system()} "
+            f"{platform.release()}",
+            f"load average before the run: {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}"
+            if not isinstance(load[0], str)
+            else "load average: unknown",
+            f"python {platform.python_version()}, numpy {np.__version__}, "
+            f"marine-dynamics {md.__version__}, PythonVehicleSimulator at {pvs}",
+            f"BLAS variables: {blas if blas else 'none set'}",
+        ]
+    )
+
+
+def spread(times: list[float], n: int) -> str:
+    """``median [min–max]`` of per-step times (µs)."""
+    us = [t / n * 1e6 for t in times]
+    return f"{statistics.median(us):8.3f} [{min(us):.3f}–{max(us):.3f}]"
 
 
 @dataclass
@@ -114,16 +163,27 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--pvs", type=Path, required=True, help="PythonVehicleSimulator checkout")
     parser.add_argument("--steps", type=int, default=5000)
-    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--repeats", type=int, default=7)
     parser.add_argument("--only", nargs="*", help="case names (default: all)")
+    parser.add_argument(
+        "--allow-blas-vars", action="store_true", help="run even with BLAS thread variables set"
+    )
     args = parser.parse_args()
+    if args.repeats < 1 or args.steps < 1:
+        parser.error("--repeats and --steps must be >= 1")
+    if not args.allow_blas_vars and any(v in os.environ for v in BLAS_VARS):
+        parser.error(f"unset {', '.join(v for v in BLAS_VARS if v in os.environ)} (or pass --allow-blas-vars)")
     sys.path.insert(0, str(args.pvs / "src"))
     import python_vehicle_simulator.vehicles as vehicles  # type: ignore[import-not-found]
     from python_vehicle_simulator.lib.gnc import attitudeEuler  # type: ignore[import-not-found]
 
     h, n = 0.02, args.steps
-    print(f"semi-implicit Euler, h = {h} s, {n} steps, best of {args.repeats} (PVS) / 5 (ours)")
-    print(f"{'model':10s} {'PVS (us/step)':>14s} {'ours (us/step)':>15s} {'ratio':>8s}")
+    print(header(args.pvs))
+    print(
+        f"semi-implicit Euler, h = {h} s, {n} steps per run, {args.repeats} alternating runs "
+        "per side; per-step time median [min–max] in µs"
+    )
+    print(f"{'model':10s} {'PythonVehicleSimulator':>30s} {'marine-dynamics':>26s} {'ratio':>7s}")
     for case in cases(vehicles):
         if args.only and case.name not in args.only:
             continue
@@ -143,9 +203,18 @@ def main() -> None:
         for state, value in case.initial.items():
             x0[sim.state_names.index(state)] = value
         u = np.tile(case.command, (n, 1))
-        t_pvs = best(pvs_run, args.repeats) / n
-        t_md = best(lambda sim=sim, x0=x0, u=u: sim.simulate(x0, u), max(args.repeats, 5)) / n
-        print(f"{case.name:10s} {t_pvs * 1e6:14.2f} {t_md * 1e6:15.3f} {t_pvs / t_md:7.0f}x")
+
+        def md_run(sim: Any = sim, x0: np.ndarray = x0, u: np.ndarray = u) -> None:
+            sim.simulate(x0, u)
+
+        md_run()  # warm-up
+        t_pvs: list[float] = []
+        t_md: list[float] = []
+        for _ in range(args.repeats):
+            t_pvs.append(timed(pvs_run))
+            t_md.append(timed(md_run))
+        ratio = statistics.median(t_pvs) / statistics.median(t_md)
+        print(f"{case.name:10s} {spread(t_pvs, n):>30s} {spread(t_md, n):>26s} {ratio:6.0f}x")
 
 
 if __name__ == "__main__":

@@ -128,6 +128,37 @@ pub fn coriolis_without_munk<T: Real>(c_a: &Matrix6<T>) -> Matrix6<T> {
     c
 }
 
+/// The force `C_A'(ν) ν` (N, N·m) of [`coriolis_without_munk`]`(C_A(ν))` without forming a
+/// matrix: with the momenta `[a; b] = M_s ν` of `M_s = (M_A + M_Aᵀ)/2` (as in
+/// [`crate::coriolis::from_mass_matrix`]), the full `C_A(ν) ν = [ω × a; ω × b + v × a]` keeps
+/// of the linear–angular coupling only the roll column and the roll row:
+///
+/// ```text
+/// C_A'(ν) ν = [0,  −p a_z,  p a_y,  (v × a)_x + (ω × b)_x,  (ω × b)_y,  (ω × b)_z]
+/// ```
+///
+/// equal to `coriolis_without_munk(&coriolis::from_mass_matrix(m_a, nu)) * nu` to rounding
+/// (tested), at a fraction of the cost (the REMUS 100 and torpedo models use it).
+#[inline]
+pub fn coriolis_force_without_munk<T: Real>(m_a: &Matrix6<T>, nu: &Vector6<T>) -> Vector6<T> {
+    let m = (m_a * nu + m_a.tr_mul(nu)) * cst::<T>(0.5);
+    let (a, b) = (
+        Vector3::new(m[0], m[1], m[2]),
+        Vector3::new(m[3], m[4], m[5]),
+    );
+    let w = Vector3::new(nu[3], nu[4], nu[5]);
+    let wb = w.cross(&b);
+    let p = nu[3];
+    Vector6::new(
+        T::zero(),
+        -p * a.z,
+        p * a.y,
+        (nu[1] * a.z - nu[2] * a.y) + wb.x,
+        wb.y,
+        wb.z,
+    )
+}
+
 fn positive<T: Real>(name: &'static str, v: T) -> Result<()> {
     if !v.is_finite() {
         Err(Error::NonFinite { name })

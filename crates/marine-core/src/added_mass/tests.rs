@@ -394,3 +394,21 @@ fn single_precision() {
     assert_relative_eq!(ma.forces(&nu, &nu_dot), -tau_a, epsilon = 1e-4);
     assert!(sphere(0.5f32, 1025.0).is_ok());
 }
+
+#[test]
+fn munk_free_force_equals_the_matrix_product() {
+    let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+    let mut rnd = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    };
+    for _ in 0..200 {
+        let m_a = nalgebra::Matrix6::from_fn(|_, _| rnd() * 40.0);
+        let nu = nalgebra::Vector6::from_fn(|_, _| rnd() * 2.0);
+        let full = coriolis_without_munk(&crate::coriolis::from_mass_matrix(&m_a, &nu)) * nu;
+        let fast = coriolis_force_without_munk(&m_a, &nu);
+        approx::assert_relative_eq!(fast, full, epsilon = 1e-12, max_relative = 1e-12);
+    }
+}

@@ -55,34 +55,64 @@ pub fn lift_drag_coefficients<T: Real>(
     alpha: T,
     sigma: T,
 ) -> Result<LiftDragCoefficients<T>> {
-    let b = positive("b", span)?;
-    let s = positive("S", area)?;
-    let cd0 = finite("CD_0", cd0)?;
+    let p = Wing::new(span, area, cd0, sigma)?;
     let alpha = finite("alpha", alpha)?;
-    let sigma = finite("sigma", sigma)?;
-    if cd0 < T::zero() {
-        return Err(Error::OutOfRange {
-            name: "CD_0",
-            value: to_f64(cd0),
-            expected: ">= 0",
-        });
-    }
-    if sigma < T::zero() || sigma > T::one() {
-        return Err(Error::OutOfRange {
-            name: "sigma",
-            value: to_f64(sigma),
-            expected: "in [0, 1]",
-        });
-    }
-    let two = cst::<T>(2.0);
-    let ar = b * b / s;
-    let half_ar = ar / two;
-    let cl_alpha = T::pi() * ar / (T::one() + (T::one() + half_ar * half_ar).sqrt());
     let (sa, ca) = alpha.sin_cos();
-    // sgn(0) = 0 in MSS; the flat-plate term is 0 there anyway (sin 0 = 0).
-    let cl = (T::one() - sigma) * cl_alpha * alpha + sigma * two * alpha.signum() * sa * sa * ca;
-    let cd = cd0 + cl * cl / (T::pi() * cst::<T>(OSWALD_EFFICIENCY) * ar);
-    Ok(LiftDragCoefficients { cl, cd })
+    Ok(p.coefficients(alpha, sa, ca))
+}
+
+/// The checked wing parameters: `C_D0`, the aspect ratio `AR = b²/S`, the lift slope
+/// `C_Lα = π AR / (1 + √(1 + (AR/2)²))` and `σ`.
+#[derive(Clone, Copy)]
+struct Wing<T> {
+    cd0: T,
+    ar: T,
+    cl_alpha: T,
+    sigma: T,
+}
+
+impl<T: Real> Wing<T> {
+    #[inline]
+    fn new(span: T, area: T, cd0: T, sigma: T) -> Result<Self> {
+        let b = positive("b", span)?;
+        let s = positive("S", area)?;
+        let cd0 = finite("CD_0", cd0)?;
+        let sigma = finite("sigma", sigma)?;
+        if cd0 < T::zero() {
+            return Err(Error::OutOfRange {
+                name: "CD_0",
+                value: to_f64(cd0),
+                expected: ">= 0",
+            });
+        }
+        if sigma < T::zero() || sigma > T::one() {
+            return Err(Error::OutOfRange {
+                name: "sigma",
+                value: to_f64(sigma),
+                expected: "in [0, 1]",
+            });
+        }
+        let ar = b * b / s;
+        let half_ar = ar / cst::<T>(2.0);
+        let cl_alpha = T::pi() * ar / (T::one() + (T::one() + half_ar * half_ar).sqrt());
+        Ok(Self {
+            cd0,
+            ar,
+            cl_alpha,
+            sigma,
+        })
+    }
+
+    /// `C_L`, `C_D` at `α` with `sin α`, `cos α`.
+    #[inline]
+    fn coefficients(&self, alpha: T, sa: T, ca: T) -> LiftDragCoefficients<T> {
+        let (sigma, two) = (self.sigma, cst::<T>(2.0));
+        // sgn(0) = 0 in MSS; the flat-plate term is 0 there anyway (sin 0 = 0).
+        let cl = (T::one() - sigma) * self.cl_alpha * alpha
+            + sigma * two * alpha.signum() * sa * sa * ca;
+        let cd = self.cd0 + cl * cl / (T::pi() * cst::<T>(OSWALD_EFFICIENCY) * self.ar);
+        LiftDragCoefficients { cl, cd }
+    }
 }
 
 /// The lift and drag force on a hull or fin in `{b}` (N): with the dynamic pressure
@@ -117,12 +147,83 @@ pub fn lift_drag_force<T: Real>(
     sigma: T,
     env: &Environment<T>,
 ) -> Result<Vector6<T>> {
-    let c = lift_drag_coefficients(span, area, cd0, alpha, sigma)?;
+    let alpha = finite("alpha", alpha)?;
+    let (sa, ca) = alpha.sin_cos();
+    force_at(
+        Wing::new(span, area, cd0, sigma)?,
+        area,
+        alpha,
+        sa,
+        ca,
+        u_r,
+        env,
+    )
+}
+
+/// [`lift_drag_force`] at the relative velocity `(u_r, w_r)` in the body's xz-plane (m/s) and
+/// the relative speed `U_r` (m/s): `α = atan2(w_r, u_r)`, with `sin α = w_r/√(u_r² + w_r²)` and
+/// `cos α = u_r/√(u_r² + w_r²)` taken from the velocity rather than from `α` (the same to
+/// rounding, without two sine–cosine evaluations; at `u_r = w_r = 0` from `α` itself).
+///
+/// # Errors
+/// As [`lift_drag_force`]; [`Error::NonFinite`] for `u_r` or `w_r`.
+///
+/// # Example
+/// ```
+/// use marine_core::{hydrodynamics::{lift_drag_force, lift_drag_force_from_velocity}, Environment};
+/// let env = Environment::default();
+/// let (u, w) = (1.5, 0.1);
+/// let a = lift_drag_force(0.2, 0.36, 0.1, f64::atan2(w, u), 1.6, 0.0, &env).unwrap();
+/// let b = lift_drag_force_from_velocity(0.2, 0.36, 0.1, u, w, 1.6, 0.0, &env).unwrap();
+/// approx::assert_relative_eq!(a, b, max_relative = 1e-14);
+/// ```
+#[allow(clippy::too_many_arguments)]
+pub fn lift_drag_force_from_velocity<T: Real>(
+    span: T,
+    area: T,
+    cd0: T,
+    u_r: T,
+    w_r: T,
+    speed: T,
+    sigma: T,
+    env: &Environment<T>,
+) -> Result<Vector6<T>> {
+    let u = finite("u_r", u_r)?;
+    let w = finite("w_r", w_r)?;
+    let alpha = w.atan2(u);
+    let h = (u * u + w * w).sqrt();
+    let (sa, ca) = if h > T::zero() && h.is_finite() {
+        (w / h, u / h)
+    } else {
+        alpha.sin_cos()
+    };
+    force_at(
+        Wing::new(span, area, cd0, sigma)?,
+        area,
+        alpha,
+        sa,
+        ca,
+        speed,
+        env,
+    )
+}
+
+/// The force of the wing `p` of area `S` at `α` (with `sin α`, `cos α`) and the speed `U_r`.
+#[inline]
+fn force_at<T: Real>(
+    p: Wing<T>,
+    area: T,
+    alpha: T,
+    sa: T,
+    ca: T,
+    u_r: T,
+    env: &Environment<T>,
+) -> Result<Vector6<T>> {
+    let c = p.coefficients(alpha, sa, ca);
     let u = finite("U_r", u_r)?;
     let rho = density(env)?;
     let q = cst::<T>(0.5) * rho * u * u * area;
     let (fd, fl) = (q * c.cd, q * c.cl);
-    let (sa, ca) = alpha.sin_cos();
     Ok(Vector6::new(
         -ca * fd + sa * fl,
         T::zero(),
@@ -137,6 +238,32 @@ pub fn lift_drag_force<T: Real>(
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
+
+    #[test]
+    fn velocity_form_equals_the_angle_form() {
+        let env = Environment::default();
+        for &(u, w) in &[
+            (1.5, 0.1),
+            (-0.7, 0.3),
+            (0.0, -0.4),
+            (0.2, 0.0),
+            (-1.0, -1e-3),
+            (0.0, 0.0),
+            (-0.0, 0.0),
+            (1e-300, 1e-300),
+        ] {
+            for sigma in [0.0, 0.3, 1.0] {
+                let a =
+                    lift_drag_force(0.19, 0.8, 0.2, f64::atan2(w, u), 1.3, sigma, &env).unwrap();
+                let b =
+                    lift_drag_force_from_velocity(0.19, 0.8, 0.2, u, w, 1.3, sigma, &env).unwrap();
+                assert_relative_eq!(a, b, epsilon = 1e-12, max_relative = 1e-13);
+            }
+        }
+        assert!(
+            lift_drag_force_from_velocity(0.19, 0.8, 0.2, f64::NAN, 0.0, 1.0, 0.0, &env).is_err()
+        );
+    }
 
     #[test]
     fn linear_lift_slope_and_induced_drag() {

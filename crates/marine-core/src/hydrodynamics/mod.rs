@@ -44,7 +44,9 @@ pub use imlay::{LambFactors, lamb_k_factors, spheroid_added_mass};
 pub use ittc::{
     ittc_surge_resistance, ittc57_friction_coefficient, modified_ittc_friction_coefficient,
 };
-pub use lift_drag::{LiftDragCoefficients, lift_drag_coefficients, lift_drag_force};
+pub use lift_drag::{
+    LiftDragCoefficients, lift_drag_coefficients, lift_drag_force, lift_drag_force_from_velocity,
+};
 pub use spheroid::{spheroid_coriolis_force, spheroid_inertia, spheroid_mass, spheroid_rigid_body};
 pub use surge_damping::{SurgeDamping, SurgeQuadratic, surge_damping};
 pub use vessel_periods::{

@@ -42,11 +42,10 @@
 use nalgebra::{Matrix6, SVector, Vector3, Vector6};
 
 use crate::Environment;
-use crate::added_mass::coriolis_without_munk;
-use crate::coriolis;
+use crate::added_mass::coriolis_force_without_munk;
 use crate::error::{Error, Result, check_finite};
 use crate::hydrodynamics::{
-    CrossFlowDragModel, cross_flow_drag, lift_drag_force, spheroid_added_mass,
+    CrossFlowDragModel, cross_flow_drag, lift_drag_force_from_velocity, spheroid_added_mass,
     spheroid_coriolis_force, spheroid_inertia, spheroid_mass, spheroid_rigid_body,
 };
 use crate::model::{
@@ -293,7 +292,6 @@ impl<T: Real> Remus100<T> {
         let nu_r = body.nu_r();
         let omega = Vector3::new(nu[3], nu[4], nu[5]);
 
-        let alpha = nu_r[2].atan2(nu_r[0]);
         let u_r = (nu_r[0] * nu_r[0] + nu_r[1] * nu_r[1] + nu_r[2] * nu_r[2]).sqrt();
         let u_ground = (nu[0] * nu[0] + nu[1] * nu[1] + nu[2] * nu[2]).sqrt();
 
@@ -337,11 +335,12 @@ impl<T: Real> Remus100<T> {
             self.x_rudder * y_r,
         );
 
-        let tau_ld = lift_drag_force(
+        let tau_ld = lift_drag_force_from_velocity(
             self.diameter,
             self.planform_area,
             self.cd0,
-            alpha,
+            nu_r[0],
+            nu_r[2],
             u_r,
             T::zero(),
             &self.env,
@@ -360,7 +359,7 @@ impl<T: Real> Remus100<T> {
         // as vectors: a = v_r + ω × r_g, b = m ω × a, C_RB ν_r = [b; r_g × b − (I_g ω) × ω].
         // C_A(ν_r) without Munk moments.
         let c_rb_nu = self.rigid_body_coriolis(&omega, &nu_r);
-        let c_a = coriolis_without_munk(&coriolis::from_mass_matrix(&self.m_a, &nu_r));
+        let c_a = coriolis_force_without_munk(&self.m_a, &nu_r);
 
         // Linear damping, the surge term fading with the speed over ground (fixed MSS bug).
         let u_g = (nu[0] * nu[0] + nu[1] * nu[1]).sqrt();
@@ -376,7 +375,7 @@ impl<T: Real> Remus100<T> {
             &self.r_bb,
         );
         Ok(Forces {
-            coriolis: c_rb_nu + c_a * nu_r,
+            coriolis: c_rb_nu + c_a,
             damping,
             restoring,
             actuator,
@@ -462,6 +461,7 @@ impl<T: Real> crate::model::Cast for Remus100<T> {
 
 #[cfg(test)]
 mod tests {
+    use crate::coriolis;
     use super::*;
     use crate::integrators::FixedStep;
     use crate::kinematics::{euler, quaternion};

@@ -64,12 +64,12 @@ use nalgebra::{Matrix6, SVector, Vector3, Vector4, Vector6};
 
 use crate::Environment;
 use crate::actuators::{Fin, FirstOrderLag, Propeller, PropellerCurve};
-use crate::added_mass::coriolis_without_munk;
-use crate::coriolis;
+use crate::added_mass::coriolis_force_without_munk;
 use crate::error::{Error, Result, check_finite};
 use crate::hydrodynamics::{
-    CrossFlowDragModel, cross_flow_drag, hoerner, lift_drag_force, spheroid_added_mass,
-    spheroid_coriolis_force, spheroid_inertia, spheroid_mass, spheroid_rigid_body,
+    CrossFlowDragModel, cross_flow_drag, hoerner, lift_drag_force_from_velocity,
+    spheroid_added_mass, spheroid_coriolis_force, spheroid_inertia, spheroid_mass,
+    spheroid_rigid_body,
 };
 use crate::model::{
     Body, Forces, InputSpec, Quantity, Role, Vessel, VesselSignature, vessel_accessors,
@@ -378,22 +378,22 @@ impl<T: Real> Torpedo<T> {
         let nu = &body.nu;
         let nu_r = body.nu_r();
         let omega = Vector3::new(nu[3], nu[4], nu[5]);
-        let alpha = nu_r[2].atan2(nu_r[0]);
         let u_r = (nu_r[0] * nu_r[0] + nu_r[1] * nu_r[1] + nu_r[2] * nu_r[2]).sqrt();
         let u_g = (nu[0] * nu[0] + nu[1] * nu[1] + nu[2] * nu[2]).sqrt();
 
         // C_RB(ω) ν_r of the spheroid, as vectors (the matrix of `spheroid_rigid_body`).
         let c_rb_nu = spheroid_coriolis_force(self.mass, &self.i_g, &self.r_bg, &omega, &nu_r);
-        let c_a = coriolis_without_munk(&coriolis::from_mass_matrix(&self.m_a, &nu_r));
+        let c_a = coriolis_force_without_munk(&self.m_a, &nu_r);
         let fade = (-cst::<T>(3.0) * u_r).exp();
         let mut d = self.d_diag;
         d[0] *= fade;
         d[1] *= fade;
-        let tau_ld = lift_drag_force(
+        let tau_ld = lift_drag_force_from_velocity(
             self.diameter,
             self.planform_area,
             self.cd0,
-            alpha,
+            nu_r[0],
+            nu_r[2],
             u_r,
             T::zero(),
             &self.env,
@@ -409,7 +409,7 @@ impl<T: Real> Torpedo<T> {
         )?;
         let delta = Vector4::new(act[0], act[1], act[2], act[3]);
         Ok(Forces {
-            coriolis: c_rb_nu + c_a * nu_r,
+            coriolis: c_rb_nu + c_a,
             damping: d.component_mul(&nu_r) - tau_ld - tau_cf,
             restoring: restoring_rotation(
                 self.weight,
@@ -548,6 +548,7 @@ impl<T: Real> crate::model::Cast for Torpedo<T> {
 
 #[cfg(test)]
 mod tests {
+    use crate::coriolis;
     use super::*;
     use crate::integrators::FixedStep;
     use crate::kinematics::{euler, quaternion};
