@@ -349,8 +349,10 @@ def test_long_ballast_simulation_answers_ctrl_c() -> None:
     # must stop the call within a fraction of that, not when the loop ends. A fresh interpreter
     # ends the abandoned worker thread with it.
     code = """
-        import _thread, sys, threading, time
+        import _thread, signal, sys, threading, time
         import numpy as np
+        # A parent that ignores SIGINT passes that on, and interrupt_main then does nothing.
+        signal.signal(signal.SIGINT, signal.default_int_handler)
         from marine_dynamics import ballast
         n, m = 8, 6
         pos = np.c_[np.linspace(-20, 20, n), np.tile([-15.0, 15.0], n // 2), np.full(n, 10.0)]
