@@ -165,16 +165,16 @@ def check_shaft_array(shafts: tuple[tuple[int, float], ...], u: Any, stacklevel:
         return
     if a.dtype.kind not in "biuf" or a.ndim == 0 or a.size > _MAX_SCAN:
         return
-    for i, lim in shafts:
-        if a.shape[-1] <= i:
-            return
-        col = a[..., i]
-        if col.size == 0:
-            return
-        with np.errstate(invalid="ignore"):
-            worst = float(max(np.nanmax(col), -np.nanmin(col))) if np.isfinite(col).any() else 0.0
-        if math.isfinite(worst) and worst > SHAFT_FACTOR * lim:
-            _report(_shaft_message(i, worst, lim), stacklevel + 1)
+    valid = [(i, lim) for i, lim in shafts if i < a.shape[-1]]
+    if not valid or a.size == 0:
+        return
+    # One pass over the shaft columns: the largest finite magnitude per column (fmax skips
+    # NaN; a column holding an infinity is left to the model's own checks).
+    cols = a[..., [i for i, _ in valid]].reshape(-1, len(valid)).astype(np.float64, copy=False)
+    worst = np.fmax.reduce(np.abs(cols), axis=0)
+    for (i, lim), w in zip(valid, worst.tolist()):
+        if math.isfinite(w) and w > SHAFT_FACTOR * lim:
+            _report(_shaft_message(i, w, lim), stacklevel + 1)
             return
 
 

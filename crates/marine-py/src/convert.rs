@@ -178,7 +178,11 @@ pub fn array(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(Vec<usize>, Vec<f6
     data.try_reserve_exact(n).map_err(|_| {
         pyo3::exceptions::PyMemoryError::new_err(format!("{name}: cannot copy {n} elements"))
     })?;
-    data.extend(view.iter().copied());
+    // A C-contiguous array is one copy; other layouts go element by element in logical order.
+    match view.as_slice() {
+        Some(s) => data.extend_from_slice(s),
+        None => data.extend(view.iter().copied()),
+    }
     Ok((shape, data))
 }
 

@@ -410,12 +410,27 @@ impl<M: Model<f64, NX, NU>, const NX: usize, const NU: usize> DynModel for Erase
         let n = check_run(self, dt, x0, inputs, out)?;
         let mut x = SVector::<f64, NX>::from_column_slice(x0);
         out[..NX].copy_from_slice(x0);
-        for k in 0..n {
-            let u = SVector::<f64, NU>::from_column_slice(&inputs[NU * k..NU * (k + 1)]);
+        // The hold and the method are set up once per run (the model's signature is not
+        // rebuilt per step); the inputs and the states stay fixed-size.
+        let method = match method {
+            FixedStep::SemiImplicitEuler { .. } => FixedStep::SemiImplicitEuler {
+                n_pos: self.0.position_len(),
+            },
+            m => m,
+        };
+        let mut sys = crate::simulation::ZeroOrderHold::new(&self.0, SVector::<f64, NU>::zeros());
+        for (k, (u, row)) in inputs
+            .chunks_exact(NU)
+            .zip(out[NX..].chunks_exact_mut(NX))
+            .take(n)
+            .enumerate()
+        {
+            sys.set_input(SVector::<f64, NU>::from_column_slice(u));
             let t = t0 + k as f64 * dt;
-            x = crate::simulation::step(&self.0, method, t, dt, &x, &u)
+            x = method
+                .step(&mut sys, t, &x, dt)
                 .map_err(|e| crate::simulation::step_failed(k, t, &e))?;
-            out[(k + 1) * NX..(k + 2) * NX].copy_from_slice(x.as_slice());
+            row.copy_from_slice(x.as_slice());
         }
         Ok(())
     }
