@@ -321,7 +321,7 @@ impl<T: Real> Craft<T> {
     /// # Errors
     /// [`Error::EulerSingularity`] near θ = ±90°; [`Error::NonFinite`].
     pub fn derivative_euler(&self, x: &SVector<T, 12>, f: &Vector6<T>) -> Result<SVector<T, 12>> {
-        self.euler().derivative(T::zero(), x, f)
+        Model::<T, 12, 6>::derivative(self, T::zero(), x, f)
     }
 
     /// `ẋ = [J_q(η) ν; ν̇]` of the 13-state quaternion form
@@ -335,7 +335,7 @@ impl<T: Real> Craft<T> {
         x: &SVector<T, 13>,
         f: &Vector6<T>,
     ) -> Result<SVector<T, 13>> {
-        self.quaternion().derivative(T::zero(), x, f)
+        Model::<T, 13, 6>::derivative(self, T::zero(), x, f)
     }
 
     /// The system matrices and restoring force at a point P at `r_p` (m, in `{b}` from CO)

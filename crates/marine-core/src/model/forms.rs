@@ -76,6 +76,24 @@ where
     V: Vessel<T> + ?Sized,
 {
     check_form::<T, V, NX, NU>(vessel, form)?;
+    vessel_derivative_sized(vessel, form, t, x, u, w)
+}
+
+/// [`vessel_derivative`] for sizes already known to fit (checked at compile time by
+/// `vessel_forms!`).
+#[inline]
+pub(crate) fn vessel_derivative_sized<T, V, const NX: usize, const NU: usize>(
+    vessel: &V,
+    form: AttitudeForm,
+    t: T,
+    x: &SVector<T, NX>,
+    u: &SVector<T, NU>,
+    w: &Vector6<T>,
+) -> Result<SVector<T, NX>>
+where
+    T: Real,
+    V: Vessel<T> + ?Sized,
+{
     let mut xdot = SVector::<T, NX>::zeros();
     derivative_unchecked(
         vessel,
@@ -395,7 +413,7 @@ macro_rules! vessel_forms {
                 x: &nalgebra::SVector<T, $ne>,
                 u: &nalgebra::SVector<T, $nu>,
             ) -> $crate::error::Result<nalgebra::SVector<T, $ne>> {
-                $crate::model::vessel_derivative(
+                $crate::model::vessel_derivative_sized(
                     self,
                     $crate::model::AttitudeForm::Euler,
                     t,
@@ -413,7 +431,7 @@ macro_rules! vessel_forms {
                 u: &nalgebra::SVector<T, $nu>,
                 w: &nalgebra::Vector6<T>,
             ) -> $crate::error::Result<nalgebra::SVector<T, $ne>> {
-                $crate::model::vessel_derivative(
+                $crate::model::vessel_derivative_sized(
                     self,
                     $crate::model::AttitudeForm::Euler,
                     t,
@@ -437,6 +455,10 @@ macro_rules! vessel_forms {
                 $crate::model::form_signature(self, $crate::model::AttitudeForm::Euler)
             }
 
+            fn quaternion_index(&self) -> Option<usize> {
+                None
+            }
+
             fn position_len(&self) -> usize {
                 6
             }
@@ -450,7 +472,7 @@ macro_rules! vessel_forms {
                 x: &nalgebra::SVector<T, $nq>,
                 u: &nalgebra::SVector<T, $nu>,
             ) -> $crate::error::Result<nalgebra::SVector<T, $nq>> {
-                $crate::model::vessel_derivative(
+                $crate::model::vessel_derivative_sized(
                     self,
                     $crate::model::AttitudeForm::Quaternion,
                     t,
@@ -468,7 +490,7 @@ macro_rules! vessel_forms {
                 u: &nalgebra::SVector<T, $nu>,
                 w: &nalgebra::Vector6<T>,
             ) -> $crate::error::Result<nalgebra::SVector<T, $nq>> {
-                $crate::model::vessel_derivative(
+                $crate::model::vessel_derivative_sized(
                     self,
                     $crate::model::AttitudeForm::Quaternion,
                     t,

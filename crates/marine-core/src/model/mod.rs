@@ -61,7 +61,7 @@ pub use forms::{
     Euler, Quaternion, body_from_state, check_form, form_signature, pose_rate, vessel_derivative,
     vessel_derivative_into,
 };
-pub(crate) use forms::{vessel_accessors, vessel_forms};
+pub(crate) use forms::{vessel_accessors, vessel_derivative_sized, vessel_forms};
 pub use signature::{
     EULER_STATES, FORCE_INPUTS, InputSpec, QUATERNION_STATES, Quantity, Role, Signature,
 };

@@ -461,8 +461,8 @@ impl<T: Real> crate::model::Cast for Remus100<T> {
 
 #[cfg(test)]
 mod tests {
-    use crate::coriolis;
     use super::*;
+    use crate::coriolis;
     use crate::integrators::FixedStep;
     use crate::kinematics::{euler, quaternion};
     use crate::model::Model;

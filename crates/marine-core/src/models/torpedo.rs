@@ -548,8 +548,8 @@ impl<T: Real> crate::model::Cast for Torpedo<T> {
 
 #[cfg(test)]
 mod tests {
-    use crate::coriolis;
     use super::*;
+    use crate::coriolis;
     use crate::integrators::FixedStep;
     use crate::kinematics::{euler, quaternion};
     use crate::model::Model;
