@@ -172,7 +172,8 @@ def main() -> None:
     if args.repeats < 1 or args.steps < 1:
         parser.error("--repeats and --steps must be >= 1")
     if not args.allow_blas_vars and any(v in os.environ for v in BLAS_VARS):
-        parser.error(f"unset {', '.join(v for v in BLAS_VARS if v in os.environ)} (or pass --allow-blas-vars)")
+        names = ", ".join(v for v in BLAS_VARS if v in os.environ)
+        parser.error(f"unset {names} (or pass --allow-blas-vars)")
     sys.path.insert(0, str(args.pvs / "src"))
     import python_vehicle_simulator.vehicles as vehicles  # type: ignore[import-not-found]
     from python_vehicle_simulator.lib.gnc import attitudeEuler  # type: ignore[import-not-found]
