@@ -397,13 +397,8 @@ fn single_precision() {
 
 #[test]
 fn munk_free_force_equals_the_matrix_product() {
-    let mut seed = 0x9e37_79b9_7f4a_7c15u64;
-    let mut rnd = move || {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    };
+    let mut rng = crate::model::testing::Rng::new(0x9e37_79b9);
+    let mut rnd = move || rng.uniform(-1.0, 1.0);
     for _ in 0..200 {
         let m_a = nalgebra::Matrix6::from_fn(|_, _| rnd() * 40.0);
         let nu = nalgebra::Vector6::from_fn(|_, _| rnd() * 2.0);

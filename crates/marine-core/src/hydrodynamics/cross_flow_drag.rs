@@ -423,13 +423,8 @@ mod tests {
         // rotation.
         let e = env();
         let (l, c) = (1.6, 0.19 * 1.1);
-        let mut seed = 0x2545_f491_4f6c_dd1du64;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
+        let mut rng = crate::model::testing::Rng::new(0x2545_f491);
+        let mut rnd = move || rng.uniform(-1.0, 1.0);
         let h = l / 20.0;
         let mut cases = vec![
             [0.3, -0.2, 0.0, 0.0],
