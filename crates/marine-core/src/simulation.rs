@@ -39,6 +39,7 @@ pub struct ZeroOrderHold<'a, M: ?Sized, T: Real, const NX: usize, const NU: usiz
     u: SVector<T, NU>,
     w: Option<Vector6<T>>,
     quaternion: Option<usize>,
+    positions: usize,
 }
 
 impl<'a, M, T, const NX: usize, const NU: usize> ZeroOrderHold<'a, M, T, NX, NU>
@@ -53,6 +54,7 @@ where
             u,
             w: None,
             quaternion: model.quaternion_index(),
+            positions: model.position_len(),
         }
     }
 
@@ -90,6 +92,22 @@ where
     }
 
     #[inline]
+    fn semi_implicit_euler_step(
+        &mut self,
+        t: T,
+        x: &SVector<T, NX>,
+        h: T,
+        n_pos: usize,
+    ) -> Option<Result<SVector<T, NX>>> {
+        if n_pos == self.positions {
+            self.model
+                .semi_implicit_euler_step(t, x, &self.u, self.w.as_ref(), h)
+        } else {
+            None
+        }
+    }
+
+    #[inline]
     fn project(&self, x: &mut SVector<T, NX>) -> Result<()> {
         if let Some(i) = self.quaternion {
             if i + 4 > NX {
@@ -121,6 +139,61 @@ where
         },
         m => m,
     }
+}
+
+/// Checks the time span of a run of `n` steps of `dt` from `t0`: `dt` finite and `> 0`, `t0` and
+/// the end time `t0 + n dt` finite (so every step's `t` is finite and [`run_step`] need not check
+/// it).
+pub(crate) fn check_span<T: Real>(t0: T, dt: T, n: usize) -> Result<()> {
+    if !(dt.is_finite() && dt > T::zero()) {
+        return Err(Error::OutOfRange {
+            name: "dt",
+            value: to_f64(dt),
+            expected: "finite and > 0",
+        });
+    }
+    if !t0.is_finite() {
+        return Err(Error::NonFinite { name: "t0" });
+    }
+    let end = t0 + cst::<T>(n as f64) * dt;
+    if !end.is_finite() {
+        return Err(Error::OutOfRange {
+            name: "dt",
+            value: to_f64(dt),
+            expected: "a finite end time t0 + N dt",
+        });
+    }
+    Ok(())
+}
+
+/// One step of a run from `(t, x)` under `u` (the hold's input is set to `u`), for a run whose
+/// time span ([`check_span`]), initial state and inputs were checked once: semi-implicit Euler
+/// goes through the model's own [`Model::semi_implicit_euler_step`] when it has one (the
+/// per-step argument checks are then skipped: `x` is the previous step's checked result); the
+/// result is checked finite either way.
+#[inline(always)]
+pub(crate) fn run_step<T, M, const NX: usize, const NU: usize>(
+    sys: &mut Held<'_, M, T, NX, NU>,
+    method: FixedStep,
+    t: T,
+    dt: T,
+    x: &SVector<T, NX>,
+    u: SVector<T, NU>,
+) -> Result<SVector<T, NX>>
+where
+    T: Real,
+    M: Model<T, NX, NU> + ?Sized,
+{
+    sys.u = u;
+    if let FixedStep::SemiImplicitEuler { n_pos } = method
+        && n_pos == sys.positions
+        && let Some(r) = sys
+            .model
+            .semi_implicit_euler_step(t, x, &sys.u, sys.w.as_ref(), dt)
+    {
+        return r.and_then(|x1| crate::integrators::check::finite_state(t, x1));
+    }
+    method.step(sys, t, x, dt)
 }
 
 /// The error of a failed step `k` starting at `t` (s), with the reason in words.
@@ -193,13 +266,7 @@ where
             got: out.len(),
         });
     }
-    if !(dt.is_finite() && dt > T::zero()) {
-        return Err(Error::OutOfRange {
-            name: "dt",
-            value: to_f64(dt),
-            expected: "finite and > 0",
-        });
-    }
+    check_span(t0, dt, inputs.len())?;
     crate::error::check_finite("x0", x0.iter())?;
     for u in inputs {
         crate::error::check_finite("inputs", u.iter())?;
@@ -208,16 +275,13 @@ where
     let mut sys = Held::new(model, SVector::zeros());
     out[0] = *x0;
     for (k, u) in inputs.iter().enumerate() {
-        sys.u = *u;
         let t = t0 + cst::<T>(k as f64) * dt;
         let x = out[k];
-        out[k + 1] = method
-            .step(&mut sys, t, &x, dt)
-            .map_err(|e| Error::StepFailed {
-                step: k,
-                t: to_f64(t),
-                reason: reason(&e),
-            })?;
+        out[k + 1] = run_step(&mut sys, method, t, dt, &x, *u).map_err(|e| Error::StepFailed {
+            step: k,
+            t: to_f64(t),
+            reason: reason(&e),
+        })?;
     }
     Ok(())
 }

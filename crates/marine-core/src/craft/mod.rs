@@ -100,6 +100,9 @@ pub struct Craft<T: Real = f64> {
     mass_symmetric: Matrix6<T>,
     /// Whether the environment has a non-zero current.
     has_current: bool,
+    /// The current's velocity `v_cⁿ` (m/s in `{n}`), kept with the environment so that a
+    /// derivative evaluates no trigonometry for it.
+    current_ned: Vector3<T>,
 }
 
 impl<T: Real> Craft<T> {
@@ -125,6 +128,7 @@ impl<T: Real> Craft<T> {
             mass_inverse,
             mass_symmetric: mass,
             has_current: false,
+            current_ned: Vector3::zeros(),
         }
     }
 
@@ -191,6 +195,7 @@ impl<T: Real> Craft<T> {
         env.validate()?;
         let c = env.current;
         self.has_current = c.speed != T::zero() || c.vertical != T::zero();
+        self.current_ned = c.velocity_ned();
         self.environment = env;
         Ok(self)
     }
@@ -432,7 +437,14 @@ impl<T: Real> Vessel<T> for Craft<T> {
     fn set_current(&mut self, current: Current<T>) -> Result<()> {
         replace_current(&mut self.environment, current)?;
         self.has_current = current.speed != T::zero() || current.vertical != T::zero();
+        self.current_ned = current.velocity_ned();
         Ok(())
+    }
+
+    /// The cached `v_cⁿ` of the environment's current.
+    #[inline]
+    fn current_velocity_at(&self, _t: T) -> Vector3<T> {
+        self.current_ned
     }
 
     fn forces(&self, body: &Body<'_, T>, u: &[T]) -> Result<Forces<T>> {

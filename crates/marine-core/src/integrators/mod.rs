@@ -44,7 +44,7 @@
 //! ```
 
 mod attitude;
-mod check;
+pub(crate) mod check;
 mod dormand_prince;
 mod euler;
 mod fixed_step;

@@ -61,6 +61,9 @@ where
             expected: "at most the state length",
         });
     }
+    if let Some(x1) = sys.semi_implicit_euler_step(t, x, h, n_pos) {
+        return check::finite_state(t, x1?);
+    }
     let n_vel = n - n_pos;
     let k1 = check::derivative(sys, t, x)?;
     let mut x1 = x.clone();

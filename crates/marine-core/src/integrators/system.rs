@@ -69,6 +69,27 @@ where
     fn position_derivative(&mut self, t: T, x: &OVector<T, D>) -> Result<OVector<T, D>> {
         self.derivative(t, x)
     }
+
+    /// One whole [`semi_implicit_euler`](super::semi_implicit_euler) step from `(t, x)` with step
+    /// `h` (s) and `n_pos` positions, for a system that can take it with less work than
+    /// [`OdeSystem::derivative`] followed by [`OdeSystem::position_derivative`] (a vessel in
+    /// Euler angles evaluates `R(Θ)` and `T(Θ)` once: `η` is the same in both evaluations).
+    /// `None`, the default, means "take the generic step". A system that returns `Some` must
+    /// return what the generic step returns (the tests of the library models check it to the
+    /// last bit); the integrator still checks the arguments before and the result after.
+    ///
+    /// # Errors
+    /// As [`OdeSystem::derivative`].
+    fn semi_implicit_euler_step(
+        &mut self,
+        t: T,
+        x: &OVector<T, D>,
+        h: T,
+        n_pos: usize,
+    ) -> Option<Result<OVector<T, D>>> {
+        let _ = (t, x, h, n_pos);
+        None
+    }
 }
 
 impl<T: Real, D: Dim, S: OdeSystem<T, D> + ?Sized> OdeSystem<T, D> for &mut S
@@ -88,6 +109,17 @@ where
     #[inline]
     fn position_derivative(&mut self, t: T, x: &OVector<T, D>) -> Result<OVector<T, D>> {
         (**self).position_derivative(t, x)
+    }
+
+    #[inline]
+    fn semi_implicit_euler_step(
+        &mut self,
+        t: T,
+        x: &OVector<T, D>,
+        h: T,
+        n_pos: usize,
+    ) -> Option<Result<OVector<T, D>>> {
+        (**self).semi_implicit_euler_step(t, x, h, n_pos)
     }
 }
 

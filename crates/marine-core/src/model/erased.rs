@@ -161,6 +161,7 @@ fn check_len(name: &'static str, expected: usize, got: usize) -> Result<()> {
 
 fn check_run(
     m: &(impl DynModel + ?Sized),
+    t0: f64,
     dt: f64,
     x0: &[f64],
     inputs: &[f64],
@@ -177,13 +178,7 @@ fn check_run(
     }
     let n = inputs.len() / nu;
     check_len("out", (n + 1) * nx, out.len())?;
-    if !(dt.is_finite() && dt > 0.0) {
-        return Err(Error::OutOfRange {
-            name: "dt",
-            value: dt,
-            expected: "finite and > 0",
-        });
-    }
+    crate::simulation::check_span(t0, dt, n)?;
     check_finite("x0", x0.iter())?;
     check_finite("inputs", inputs.iter())?;
     Ok(n)
@@ -264,7 +259,7 @@ pub fn simulate_dyn<M: DynModel + ?Sized>(
     inputs: &[f64],
     out: &mut [f64],
 ) -> Result<()> {
-    let n = check_run(model, dt, x0, inputs, out)?;
+    let n = check_run(model, t0, dt, x0, inputs, out)?;
     let (nx, nu) = (model.n_x(), model.n_u());
     let method = match method {
         FixedStep::SemiImplicitEuler { .. } => FixedStep::SemiImplicitEuler {
@@ -407,7 +402,7 @@ impl<M: Model<f64, NX, NU>, const NX: usize, const NU: usize> DynModel for Erase
         inputs: &[f64],
         out: &mut [f64],
     ) -> Result<()> {
-        let n = check_run(self, dt, x0, inputs, out)?;
+        let n = check_run(self, t0, dt, x0, inputs, out)?;
         let mut x = SVector::<f64, NX>::from_column_slice(x0);
         out[..NX].copy_from_slice(x0);
         // The hold and the method are set up once per run (the model's signature is not
@@ -425,11 +420,16 @@ impl<M: Model<f64, NX, NU>, const NX: usize, const NU: usize> DynModel for Erase
             .take(n)
             .enumerate()
         {
-            sys.set_input(SVector::<f64, NU>::from_column_slice(u));
             let t = t0 + k as f64 * dt;
-            x = method
-                .step(&mut sys, t, &x, dt)
-                .map_err(|e| crate::simulation::step_failed(k, t, &e))?;
+            x = crate::simulation::run_step(
+                &mut sys,
+                method,
+                t,
+                dt,
+                &x,
+                SVector::<f64, NU>::from_column_slice(u),
+            )
+            .map_err(|e| crate::simulation::step_failed(k, t, &e))?;
             row.copy_from_slice(x.as_slice());
         }
         Ok(())

@@ -146,7 +146,7 @@ where
 }
 
 /// The derivative with the sizes already checked; `xdot` is zero on entry.
-#[inline]
+#[inline(always)]
 fn derivative_unchecked<T: Real, V: Vessel<T> + ?Sized>(
     vessel: &V,
     form: AttitudeForm,
@@ -163,12 +163,12 @@ fn derivative_unchecked<T: Real, V: Vessel<T> + ?Sized>(
     let position = Vector3::new(x[0], x[1], x[2]);
     let nu = Vector6::new(x[k], x[k + 1], x[k + 2], x[k + 3], x[k + 4], x[k + 5]);
     let (attitude, rotation) = pose_rate_into(form, x, &nu, xdot)?;
-    let body = Body::new(
+    let body = Body::with_current_velocity(
         t,
         Pose { position, attitude },
         rotation,
         nu,
-        &vessel.current_at(t),
+        &vessel.current_velocity_at(t),
         &x[k + 6..],
     );
     let nu_dot = vessel.acceleration(&body, u, w)?;
@@ -177,8 +177,61 @@ fn derivative_unchecked<T: Real, V: Vessel<T> + ?Sized>(
     Ok(())
 }
 
-/// Writes `η̇` into the first pose entries of `xdot` and returns the attitude and `R`.
+/// One semi-implicit Euler step of a vessel in the Euler form ([`Model::semi_implicit_euler_step`]):
+///
+/// ```text
+/// ν⁺ = ν + h ν̇(t, η, ν),  x_act⁺ = x_act + h ẋ_act,  η⁺ = η + h J(η) ν⁺
+/// ```
+///
+/// with `R(Θ)` and `T(Θ)` evaluated once (the generic step evaluates them in the derivative and
+/// again in the position rate, at the same `Θ`). Bit for bit the generic step: the same
+/// operations in the same order.
 #[inline]
+pub(crate) fn vessel_semi_implicit_euler_sized<T, V, const NX: usize, const NU: usize>(
+    vessel: &V,
+    t: T,
+    x: &SVector<T, NX>,
+    u: &SVector<T, NU>,
+    w: &Vector6<T>,
+    h: T,
+) -> Result<SVector<T, NX>>
+where
+    T: Real,
+    V: Vessel<T> + ?Sized,
+{
+    let (x, u) = (x.as_slice(), u.as_slice());
+    check_finite("x", x.iter())?;
+    check_finite("u", u.iter())?;
+    check_finite("w", w.iter())?;
+    let position = Vector3::new(x[0], x[1], x[2]);
+    let theta = Vector3::new(x[3], x[4], x[5]);
+    let nu = Vector6::new(x[6], x[7], x[8], x[9], x[10], x[11]);
+    let (r, tr) = euler::rotation_and_transformation(&theta)?;
+    let body = Body::with_current_velocity(
+        t,
+        Pose {
+            position,
+            attitude: Attitude::Euler(theta),
+        },
+        r,
+        nu,
+        &vessel.current_velocity_at(t),
+        &x[12..],
+    );
+    let nu_dot = vessel.acceleration(&body, u, w)?;
+    let mut k = SVector::<T, NX>::zeros();
+    vessel.actuator_rates(&body, u, &mut k.as_mut_slice()[12..])?;
+    k.as_mut_slice()[6..12].copy_from_slice(nu_dot.as_slice());
+    let mut x1 = SVector::<T, NX>::from_column_slice(x);
+    x1.rows_mut(6, NX - 6).axpy(h, &k.rows(6, NX - 6), T::one());
+    let nu1 = Vector6::new(x1[6], x1[7], x1[8], x1[9], x1[10], x1[11]);
+    let eta_dot = euler::eta_dot_from(&r, &tr, &nu1);
+    x1.fixed_rows_mut::<6>(0).axpy(h, &eta_dot, T::one());
+    Ok(x1)
+}
+
+/// Writes `η̇` into the first pose entries of `xdot` and returns the attitude and `R`.
+#[inline(always)]
 fn pose_rate_into<T: Real>(
     form: AttitudeForm,
     x: &[T],
@@ -340,6 +393,24 @@ macro_rules! form_adapter {
                 pose_rate($form, x)
             }
 
+            #[inline]
+            fn semi_implicit_euler_step(
+                &self,
+                t: T,
+                x: &SVector<T, NX>,
+                u: &SVector<T, NU>,
+                w: Option<&Vector6<T>>,
+                h: T,
+            ) -> Option<Result<SVector<T, NX>>> {
+                match $form {
+                    // The sizes are checked here as the derivative checks them.
+                    AttitudeForm::Euler => Some(check_form::<T, V, NX, NU>(&self.vessel, $form).and_then(|()| {
+                        vessel_semi_implicit_euler_sized(&self.vessel, t, x, u, w.unwrap_or(&Vector6::zeros()), h)
+                    })),
+                    AttitudeForm::Quaternion => None,
+                }
+            }
+
             fn signature(&self) -> Signature {
                 form_signature(&self.vessel, $form)
             }
@@ -449,6 +520,25 @@ macro_rules! vessel_forms {
                 _u: &nalgebra::SVector<T, $nu>,
             ) -> $crate::error::Result<nalgebra::SVector<T, $ne>> {
                 $crate::model::pose_rate($crate::model::AttitudeForm::Euler, x)
+            }
+
+            #[inline]
+            fn semi_implicit_euler_step(
+                &self,
+                t: T,
+                x: &nalgebra::SVector<T, $ne>,
+                u: &nalgebra::SVector<T, $nu>,
+                w: Option<&nalgebra::Vector6<T>>,
+                h: T,
+            ) -> Option<$crate::error::Result<nalgebra::SVector<T, $ne>>> {
+                Some($crate::model::vessel_semi_implicit_euler_sized(
+                    self,
+                    t,
+                    x,
+                    u,
+                    w.unwrap_or(&nalgebra::Vector6::zeros()),
+                    h,
+                ))
             }
 
             fn signature(&self) -> $crate::model::Signature {

@@ -61,7 +61,9 @@ pub use forms::{
     Euler, Quaternion, body_from_state, check_form, form_signature, pose_rate, vessel_derivative,
     vessel_derivative_into,
 };
-pub(crate) use forms::{vessel_accessors, vessel_derivative_sized, vessel_forms};
+pub(crate) use forms::{
+    vessel_accessors, vessel_derivative_sized, vessel_forms, vessel_semi_implicit_euler_sized,
+};
 pub use signature::{
     EULER_STATES, FORCE_INPUTS, InputSpec, QUATERNION_STATES, Quantity, Role, Signature,
 };
@@ -142,6 +144,27 @@ pub trait Model<T: Real, const NX: usize, const NU: usize> {
         u: &SVector<T, NU>,
     ) -> Result<SVector<T, NX>> {
         self.derivative(t, x, u)
+    }
+
+    /// One semi-implicit Euler step `ν⁺ = ν + h ν̇(t, x, u)`, `η⁺ = η + h η̇(η, ν⁺)` (with the
+    /// force `w` if given) for a model that can share work between its two evaluations (the
+    /// attitude's trigonometry: `η` is the same in both). `None`, the default, lets the
+    /// integrator take its generic step with [`Model::derivative`] and [`Model::position_rate`].
+    /// An override must return exactly what the generic step returns (bit for bit; the library
+    /// models test it) and need not check that the result is finite: the integrator does.
+    ///
+    /// # Errors
+    /// As [`Model::derivative`].
+    fn semi_implicit_euler_step(
+        &self,
+        t: T,
+        x: &SVector<T, NX>,
+        u: &SVector<T, NU>,
+        w: Option<&Vector6<T>>,
+        h: T,
+    ) -> Option<Result<SVector<T, NX>>> {
+        let _ = (t, x, u, w, h);
+        None
     }
 
     /// What the model is: names, units and roles of states and inputs, limits. The default is

@@ -2,12 +2,15 @@
 //! identity `M ν̇ + C + D + g = τ + τ_c + w` (with a current), exact feedback linearisation
 //! through the trait, and agreement of the Euler and quaternion forms.
 
-use nalgebra::{Matrix3, SVector, Vector3, Vector6};
+use nalgebra::{Const, Matrix3, SVector, Vector3, Vector6};
 
-use super::{AttitudeForm, Body, Vessel, vessel_derivative};
+use super::{AttitudeForm, Body, Euler, Model, Vessel, vessel_derivative};
 use crate::environment::Current;
+use crate::error::Result;
+use crate::integrators::{OdeSystem, semi_implicit_euler};
 use crate::kinematics::pose::{Attitude, Pose};
 use crate::kinematics::{euler, quaternion};
+use crate::simulation::ZeroOrderHold;
 
 /// A small deterministic generator (splitmix64) for reproducible random states.
 pub(crate) struct Rng(u64);
@@ -28,6 +31,49 @@ impl Rng {
     }
 }
 
+/// An ODE system that hides a system's [`OdeSystem::semi_implicit_euler_step`], so that
+/// semi-implicit Euler takes its generic two-evaluation step: the reference for the fused steps.
+pub(crate) struct GenericSteps<S>(pub(crate) S);
+
+impl<const N: usize, S: OdeSystem<f64, Const<N>>> OdeSystem<f64, Const<N>> for GenericSteps<S> {
+    fn derivative(&mut self, t: f64, x: &SVector<f64, N>) -> Result<SVector<f64, N>> {
+        self.0.derivative(t, x)
+    }
+    fn project(&self, x: &mut SVector<f64, N>) -> Result<()> {
+        self.0.project(x)
+    }
+    fn position_derivative(&mut self, t: f64, x: &SVector<f64, N>) -> Result<SVector<f64, N>> {
+        self.0.position_derivative(t, x)
+    }
+}
+
+/// Asserts that the model's own semi-implicit Euler step (if it has one) is the generic step to
+/// the last bit, with and without the force `w` (`h = 0.05 s`); returns whether it has one.
+pub(crate) fn check_fused_step<M, const NX: usize, const NU: usize>(
+    model: &M,
+    x: &SVector<f64, NX>,
+    u: &SVector<f64, NU>,
+    w: Option<Vector6<f64>>,
+) -> bool
+where
+    M: Model<f64, NX, NU>,
+{
+    let n_pos = model.position_len();
+    let mut hold = ZeroOrderHold::new(model, *u);
+    hold.set_force(w);
+    let fused = model
+        .semi_implicit_euler_step(0.0, x, u, w.as_ref(), 0.05)
+        .is_some();
+    let a = semi_implicit_euler(&mut hold, 0.0, x, 0.05, n_pos);
+    let b = semi_implicit_euler(&mut GenericSteps(&mut hold), 0.0, x, 0.05, n_pos);
+    match (a, b) {
+        (Ok(a), Ok(b)) => assert_eq!(a, b, "fused and generic semi-implicit Euler steps differ"),
+        (Err(_), Err(_)) => {}
+        (a, b) => panic!("fused {a:?} vs generic {b:?}"),
+    }
+    fused
+}
+
 fn rel_err(a: &Vector6<f64>, b: &Vector6<f64>) -> f64 {
     let scale = a.amax().max(b.amax()).max(1.0);
     (a - b).amax() / scale
@@ -46,7 +92,7 @@ pub(crate) fn check_vessel<V, const NE: usize, const NQ: usize, const NU: usize>
     mut input: impl FnMut(&mut Rng) -> SVector<f64, NU>,
     mut actuators: impl FnMut(&mut Rng, &mut [f64]),
 ) where
-    V: Vessel<f64>,
+    V: Vessel<f64> + Model<f64, NE, NU>,
 {
     let mut rng = Rng::new(0x5eed);
     for round in 0..2 {
@@ -126,6 +172,12 @@ pub(crate) fn check_vessel<V, const NE: usize, const NQ: usize, const NU: usize>
             let nu_q: Vector6<f64> = dq.fixed_rows::<6>(7).into_owned();
             assert!(rel_err(&nu_e, &nu_q) < 1e-10, "{nu_e} vs {nu_q}");
             assert!(rel_err(&nu_e, &a) < 1e-12);
+            // The fused semi-implicit Euler step of the Euler form is the generic one.
+            let form = Euler::<&V, NE, NU>::new_unchecked(&*vessel);
+            assert!(check_fused_step(&form, &xe, &u, None));
+            assert!(check_fused_step(&form, &xe, &u, Some(w)));
+            assert!(check_fused_step(&*vessel, &xe, &u, None));
+            assert!(check_fused_step(&*vessel, &xe, &u, Some(w)));
             for i in 12..NE {
                 let (ve, vq) = (de[i], dq[i + 1]);
                 assert!(

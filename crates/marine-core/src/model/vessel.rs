@@ -54,10 +54,29 @@ impl<'a, T: Real> Body<'a, T> {
         current: &Current<T>,
         actuators: &'a [T],
     ) -> Self {
-        let (nu_c, nu_c_dot) = if current.speed == T::zero() && current.vertical == T::zero() {
+        if current.speed == T::zero() && current.vertical == T::zero() {
+            Self::with_current_velocity(t, pose, rotation, nu, &Vector3::zeros(), actuators)
+        } else {
+            Self::with_current_velocity(t, pose, rotation, nu, &current.velocity_ned(), actuators)
+        }
+    }
+
+    /// [`Body::new`] with the current given by its velocity `v_cⁿ` in `{n}` (m/s), as
+    /// [`Vessel::current_velocity_at`] gives it: `ν_c = [Rᵀ v_cⁿ; 0]`,
+    /// `ν̇_c = [−ω × Rᵀ v_cⁿ; 0]` (zero, with no arithmetic, when `v_cⁿ = 0`).
+    #[inline]
+    pub fn with_current_velocity(
+        t: T,
+        pose: Pose<T>,
+        rotation: Matrix3<T>,
+        nu: Vector6<T>,
+        current_ned: &Vector3<T>,
+        actuators: &'a [T],
+    ) -> Self {
+        let (nu_c, nu_c_dot) = if current_ned.iter().all(|v| *v == T::zero()) {
             (Vector6::zeros(), Vector6::zeros())
         } else {
-            let v_c = rotation.transpose() * current.velocity_ned();
+            let v_c = rotation.transpose() * current_ned;
             let omega = Vector3::new(nu[3], nu[4], nu[5]);
             let a_c = -omega.cross(&v_c);
             (
@@ -191,6 +210,15 @@ pub trait Vessel<T: Real = f64> {
         self.environment().current
     }
 
+    /// The velocity of the current at time `t` (s) in `{n}`,
+    /// `v_cⁿ = [V_c cos β_c, V_c sin β_c, w_c]` (m/s), which the state-space forms give the
+    /// [`Body`]. The default is `current_at(t).velocity_ned()`; a vessel with a constant current
+    /// may return it cached (it must be equal), which saves a sine and a cosine per evaluation.
+    #[inline]
+    fn current_velocity_at(&self, t: T) -> Vector3<T> {
+        self.current_at(t).velocity_ned()
+    }
+
     /// The force terms at `body` under the inputs `u` (see [`Forces`]).
     ///
     /// # Errors
@@ -249,6 +277,9 @@ macro_rules! forward_vessel {
         }
         fn current_at(&self, t: T) -> Current<T> {
             (**self).current_at(t)
+        }
+        fn current_velocity_at(&self, t: T) -> Vector3<T> {
+            (**self).current_velocity_at(t)
         }
         fn forces(&self, body: &Body<'_, T>, u: &[T]) -> Result<Forces<T>> {
             (**self).forces(body, u)

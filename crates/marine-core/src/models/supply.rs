@@ -274,6 +274,50 @@ impl<T: Real> Model<T, 6, 3> for Supply<T> {
     #[inline]
     fn derivative(&self, _t: T, x: &SVector<T, 6>, u: &SVector<T, 3>) -> Result<SVector<T, 6>> {
         let (s, c) = x[2].sin_cos();
+        self.derivative_sc(s, c, x, u)
+    }
+
+    #[inline]
+    fn position_rate(&self, _t: T, x: &SVector<T, 6>, _u: &SVector<T, 3>) -> Result<SVector<T, 6>> {
+        let (s, c) = x[2].sin_cos();
+        Ok(position_rate_sc(s, c, x))
+    }
+
+    /// The step with `sin ψ`, `cos ψ` evaluated once (`ψ` is the same in both evaluations).
+    #[inline]
+    fn semi_implicit_euler_step(
+        &self,
+        _t: T,
+        x: &SVector<T, 6>,
+        u: &SVector<T, 3>,
+        w: Option<&nalgebra::Vector6<T>>,
+        h: T,
+    ) -> Option<Result<SVector<T, 6>>> {
+        if w.is_some() {
+            return None; // the generic step refuses a non-zero force
+        }
+        let (s, c) = x[2].sin_cos();
+        Some(
+            self.derivative_sc(s, c, x, u)
+                .map(|k| semi_implicit_euler_sc(s, c, x, &k, h)),
+        )
+    }
+
+    fn position_len(&self) -> usize {
+        3
+    }
+}
+
+impl<T: Real> Supply<T> {
+    /// `ẋ` of [`Model::derivative`] with `(sin ψ, cos ψ)` given.
+    #[inline(always)]
+    fn derivative_sc(
+        &self,
+        s: T,
+        c: T,
+        x: &SVector<T, 6>,
+        u: &SVector<T, 3>,
+    ) -> Result<SVector<T, 6>> {
         let nu = Vector3::new(x[3], x[4], x[5]);
         let a = self.acceleration_sc(s, c, &nu, u);
         let xdot = SVector::<T, 6>::new(
@@ -290,23 +334,34 @@ impl<T: Real> Model<T, 6, 3> for Supply<T> {
             Err(Error::NonFinite { name: "x or u" })
         }
     }
+}
 
-    #[inline]
-    fn position_rate(&self, _t: T, x: &SVector<T, 6>, _u: &SVector<T, 3>) -> Result<SVector<T, 6>> {
-        let (s, c) = x[2].sin_cos();
-        Ok(SVector::<T, 6>::new(
-            c * x[3] - s * x[4],
-            s * x[3] + c * x[4],
-            x[5],
-            T::zero(),
-            T::zero(),
-            T::zero(),
-        ))
-    }
+/// `[R(ψ) ν; 0]` of a state `[x, y, ψ, u, v, r, …]` given `(sin ψ, cos ψ)`.
+#[inline(always)]
+fn position_rate_sc<T: Real, const N: usize>(s: T, c: T, x: &SVector<T, N>) -> SVector<T, N> {
+    let mut d = SVector::<T, N>::zeros();
+    d[0] = c * x[3] - s * x[4];
+    d[1] = s * x[3] + c * x[4];
+    d[2] = x[5];
+    d
+}
 
-    fn position_len(&self) -> usize {
-        3
-    }
+/// Semi-implicit Euler from `x` with the derivative `k` at `x`: the velocity (and shaft) rows
+/// first, then `[x, y, ψ]` with `R(ψ)` of the unchanged heading and the new velocities; the
+/// operations of the generic step in its order.
+#[inline(always)]
+fn semi_implicit_euler_sc<T: Real, const N: usize>(
+    s: T,
+    c: T,
+    x: &SVector<T, N>,
+    k: &SVector<T, N>,
+    h: T,
+) -> SVector<T, N> {
+    let mut x1 = *x;
+    x1.rows_mut(3, N - 3).axpy(h, &k.rows(3, N - 3), T::one());
+    let d = position_rate_sc(s, c, &x1);
+    x1.rows_mut(0, 3).axpy(h, &d.rows(0, 3), T::one());
+    x1
 }
 
 /// Names of the twelve states of [`SupplyPropelled`]: `[x, y, ψ, u, v, r]` and the six shaft
@@ -485,9 +540,58 @@ impl<T: Real> Model<T, 12, 6> for SupplyPropelled<T> {
     /// [`Error::NonFinite`] for a non-finite state, command or derivative.
     #[inline]
     fn derivative(&self, _t: T, x: &SVector<T, 12>, u: &SVector<T, 6>) -> Result<SVector<T, 12>> {
+        let (s, c) = x[2].sin_cos();
+        self.derivative_sc(s, c, x, u)
+    }
+
+    /// The step with `sin ψ`, `cos ψ` evaluated once (`ψ` is the same in both evaluations).
+    #[inline]
+    fn semi_implicit_euler_step(
+        &self,
+        _t: T,
+        x: &SVector<T, 12>,
+        u: &SVector<T, 6>,
+        w: Option<&nalgebra::Vector6<T>>,
+        h: T,
+    ) -> Option<Result<SVector<T, 12>>> {
+        if w.is_some() {
+            return None; // the generic step refuses a non-zero force
+        }
+        let (s, c) = x[2].sin_cos();
+        Some(
+            self.derivative_sc(s, c, x, u)
+                .map(|k| semi_implicit_euler_sc(s, c, x, &k, h)),
+        )
+    }
+
+    #[inline]
+    fn position_rate(
+        &self,
+        _t: T,
+        x: &SVector<T, 12>,
+        _u: &SVector<T, 6>,
+    ) -> Result<SVector<T, 12>> {
+        let (s, c) = x[2].sin_cos();
+        Ok(position_rate_sc(s, c, x))
+    }
+
+    fn position_len(&self) -> usize {
+        3
+    }
+}
+
+impl<T: Real> SupplyPropelled<T> {
+    /// `ẋ` of [`Model::derivative`] with `(sin ψ, cos ψ)` given.
+    #[inline(always)]
+    fn derivative_sc(
+        &self,
+        s: T,
+        c: T,
+        x: &SVector<T, 12>,
+        u: &SVector<T, 6>,
+    ) -> Result<SVector<T, 12>> {
         let n = x.fixed_rows::<6>(6).into_owned();
         let tau = self.thrust(&n);
-        let (s, c) = x[2].sin_cos();
         let nu = Vector3::new(x[3], x[4], x[5]);
         let a = self.vessel.acceleration_sc(s, c, &nu, &tau);
         let mut xdot = SVector::<T, 12>::zeros();
@@ -506,25 +610,6 @@ impl<T: Real> Model<T, 12, 6> for SupplyPropelled<T> {
         } else {
             Err(Error::NonFinite { name: "x or u" })
         }
-    }
-
-    #[inline]
-    fn position_rate(
-        &self,
-        _t: T,
-        x: &SVector<T, 12>,
-        _u: &SVector<T, 6>,
-    ) -> Result<SVector<T, 12>> {
-        let (s, c) = x[2].sin_cos();
-        let mut d = SVector::<T, 12>::zeros();
-        d[0] = c * x[3] - s * x[4];
-        d[1] = s * x[3] + c * x[4];
-        d[2] = x[5];
-        Ok(d)
-    }
-
-    fn position_len(&self) -> usize {
-        3
     }
 }
 
@@ -805,5 +890,45 @@ mod tests {
         }
         assert_eq!(STATE_NAMES.len(), 6);
         assert_eq!(INPUT_NAMES.len(), 3);
+    }
+
+    #[test]
+    fn fused_semi_implicit_euler_step_is_the_generic_step() {
+        use crate::model::testing::{Rng, check_fused_step};
+        let mut rng = Rng::new(0x51ed);
+        for speed in [0.0, 0.4] {
+            let env = Environment {
+                current: Current {
+                    speed,
+                    direction: 1.1,
+                    vertical: 0.0,
+                },
+                ..Default::default()
+            };
+            let (ship, propelled) = (
+                Supply::new(env).unwrap(),
+                SupplyPropelled::new(env).unwrap(),
+            );
+            for _ in 0..50 {
+                let x = SVector::<f64, 12>::from_fn(|i, _| match i {
+                    0..=1 => rng.uniform(-100.0, 100.0),
+                    2 => rng.uniform(-7.0, 7.0),
+                    3..=5 => rng.uniform(-2.0, 2.0) / if i == 5 { 50.0 } else { 1.0 },
+                    _ => rng.uniform(-20.0, 20.0),
+                });
+                let n = SVector::<f64, 6>::from_fn(|_, _| rng.uniform(-30.0, 30.0));
+                assert!(check_fused_step(&propelled, &x, &n, None));
+                let x6 = x.fixed_rows::<6>(0).into_owned();
+                let tau = Vector3::new(1e5, -2e4, 3e5) * rng.uniform(-1.0, 1.0);
+                assert!(check_fused_step(&ship, &x6, &tau, None));
+                // A force: the generic step (which refuses a non-zero one).
+                assert!(!check_fused_step(
+                    &ship,
+                    &x6,
+                    &tau,
+                    Some(nalgebra::Vector6::zeros())
+                ));
+            }
+        }
     }
 }
