@@ -95,6 +95,22 @@ impl AttitudeForm {
     }
 }
 
+/// The horizontal-plane part `[X, Y, N]` (N, N, N·m) of a generalised force
+/// `w = [X, Y, Z, K, M, N]` in `{b}`, for a surge–sway–yaw model's [`Model::derivative_forced`].
+///
+/// # Errors
+/// [`Error::Unsupported`] when `Z`, `K` or `M` is non-zero: a 3-DOF model has no heave, roll or
+/// pitch for them to act on (dropping them silently would hide a wave or tether load).
+pub fn horizontal_force<T: Real>(w: &Vector6<T>) -> Result<nalgebra::Vector3<T>> {
+    if w[2] == T::zero() && w[3] == T::zero() && w[4] == T::zero() {
+        Ok(nalgebra::Vector3::new(w[0], w[1], w[5]))
+    } else {
+        Err(Error::Unsupported {
+            what: "a heave force or a roll or pitch moment (w[2..5] non-zero) on a surge-sway-yaw model",
+        })
+    }
+}
+
 /// A dynamical model `ẋ = f(t, x, u)` with `NX` states and `NU` inputs (fixed sizes, known at
 /// compile time; nothing is allocated).
 ///

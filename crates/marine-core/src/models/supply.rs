@@ -293,14 +293,36 @@ impl<T: Real> Model<T, 6, 3> for Supply<T> {
         w: Option<&nalgebra::Vector6<T>>,
         h: T,
     ) -> Option<Result<SVector<T, 6>>> {
-        if w.is_some() {
-            return None; // the generic step refuses a non-zero force
-        }
+        let tau = match w {
+            None => *u,
+            Some(w) => match crate::model::horizontal_force(w) {
+                Ok(f) => u + f,
+                Err(e) => return Some(Err(e)),
+            },
+        };
         let (s, c) = x[2].sin_cos();
         Some(
-            self.derivative_sc(s, c, x, u)
+            self.derivative_sc(s, c, x, &tau)
                 .map(|k| semi_implicit_euler_sc(s, c, x, &k, h)),
         )
+    }
+
+    /// `ẋ` under the external force `w`: its surge, sway and yaw components add to `τ`
+    /// ([`horizontal_force`](crate::model::horizontal_force)).
+    ///
+    /// # Errors
+    /// As [`Model::derivative`]; [`Error::Unsupported`] for a non-zero `Z`, `K` or `M`.
+    #[inline]
+    fn derivative_forced(
+        &self,
+        _t: T,
+        x: &SVector<T, 6>,
+        u: &SVector<T, 3>,
+        w: &nalgebra::Vector6<T>,
+    ) -> Result<SVector<T, 6>> {
+        let tau = u + crate::model::horizontal_force(w)?;
+        let (s, c) = x[2].sin_cos();
+        self.derivative_sc(s, c, x, &tau)
     }
 
     fn position_len(&self) -> usize {
@@ -541,7 +563,7 @@ impl<T: Real> Model<T, 12, 6> for SupplyPropelled<T> {
     #[inline]
     fn derivative(&self, _t: T, x: &SVector<T, 12>, u: &SVector<T, 6>) -> Result<SVector<T, 12>> {
         let (s, c) = x[2].sin_cos();
-        self.derivative_sc(s, c, x, u)
+        self.derivative_sc(s, c, x, u, &Vector3::zeros())
     }
 
     /// The step with `sin ψ`, `cos ψ` evaluated once (`ψ` is the same in both evaluations).
@@ -554,14 +576,34 @@ impl<T: Real> Model<T, 12, 6> for SupplyPropelled<T> {
         w: Option<&nalgebra::Vector6<T>>,
         h: T,
     ) -> Option<Result<SVector<T, 12>>> {
-        if w.is_some() {
-            return None; // the generic step refuses a non-zero force
-        }
+        let f = match w.map(crate::model::horizontal_force) {
+            None => Vector3::zeros(),
+            Some(Ok(f)) => f,
+            Some(Err(e)) => return Some(Err(e)),
+        };
         let (s, c) = x[2].sin_cos();
         Some(
-            self.derivative_sc(s, c, x, u)
+            self.derivative_sc(s, c, x, u, &f)
                 .map(|k| semi_implicit_euler_sc(s, c, x, &k, h)),
         )
+    }
+
+    /// `ẋ` under the external force `w`: its surge, sway and yaw components add to the thrust
+    /// ([`horizontal_force`](crate::model::horizontal_force)).
+    ///
+    /// # Errors
+    /// As [`Model::derivative`]; [`Error::Unsupported`] for a non-zero `Z`, `K` or `M`.
+    #[inline]
+    fn derivative_forced(
+        &self,
+        _t: T,
+        x: &SVector<T, 12>,
+        u: &SVector<T, 6>,
+        w: &nalgebra::Vector6<T>,
+    ) -> Result<SVector<T, 12>> {
+        let f = crate::model::horizontal_force(w)?;
+        let (s, c) = x[2].sin_cos();
+        self.derivative_sc(s, c, x, u, &f)
     }
 
     #[inline]
@@ -581,7 +623,8 @@ impl<T: Real> Model<T, 12, 6> for SupplyPropelled<T> {
 }
 
 impl<T: Real> SupplyPropelled<T> {
-    /// `ẋ` of [`Model::derivative`] with `(sin ψ, cos ψ)` given.
+    /// `ẋ` of [`Model::derivative`] with `(sin ψ, cos ψ)` given and the external force `f`
+    /// (`[X, Y, N]`) added to the thrust.
     #[inline(always)]
     fn derivative_sc(
         &self,
@@ -589,9 +632,10 @@ impl<T: Real> SupplyPropelled<T> {
         c: T,
         x: &SVector<T, 12>,
         u: &SVector<T, 6>,
+        f: &Vector3<T>,
     ) -> Result<SVector<T, 12>> {
         let n = x.fixed_rows::<6>(6).into_owned();
-        let tau = self.thrust(&n);
+        let tau = self.thrust(&n) + f;
         let nu = Vector3::new(x[3], x[4], x[5]);
         let a = self.vessel.acceleration_sc(s, c, &nu, &tau);
         let mut xdot = SVector::<T, 12>::zeros();
@@ -921,14 +965,49 @@ mod tests {
                 let x6 = x.fixed_rows::<6>(0).into_owned();
                 let tau = Vector3::new(1e5, -2e4, 3e5) * rng.uniform(-1.0, 1.0);
                 assert!(check_fused_step(&ship, &x6, &tau, None));
-                // A force: the generic step (which refuses a non-zero one).
-                assert!(!check_fused_step(
-                    &ship,
-                    &x6,
-                    &tau,
-                    Some(nalgebra::Vector6::zeros())
-                ));
+                // With a horizontal force, and with a heave force (refused by both steps).
+                let w = nalgebra::Vector6::new(2e4, -1e4, 0.0, 0.0, 0.0, 5e5);
+                assert!(check_fused_step(&ship, &x6, &tau, Some(w)));
+                assert!(check_fused_step(&propelled, &x, &n, Some(w)));
+                let heave = nalgebra::Vector6::new(0.0, 0.0, 1.0, 0.0, 0.0, 0.0);
+                assert!(check_fused_step(&ship, &x6, &tau, Some(heave)));
             }
+        }
+    }
+
+    #[test]
+    fn external_force_acts_in_surge_sway_yaw() {
+        // w = [X, Y, 0, 0, 0, N] is the same as adding [X, Y, N] to τ.
+        let ship = ship();
+        let x = SVector::<f64, 6>::new(1.0, 2.0, 0.3, 3.0, -0.2, 0.01);
+        let tau = Vector3::new(1e5, 2e4, -3e5);
+        let w = nalgebra::Vector6::new(5e4, -1e4, 0.0, 0.0, 0.0, 2e5);
+        let forced = ship.derivative_forced(0.0, &x, &tau, &w).unwrap();
+        let summed = ship
+            .derivative(0.0, &x, &(tau + Vector3::new(5e4, -1e4, 2e5)))
+            .unwrap();
+        assert_relative_eq!(forced, summed, max_relative = 1e-15);
+        // The propelled vessel: w adds M⁻¹ [X, Y, N] to the acceleration.
+        let p = SupplyPropelled::new(Environment::default()).unwrap();
+        let mut xp = SVector::<f64, 12>::zeros();
+        xp.fixed_rows_mut::<6>(0).copy_from(&x);
+        xp[10] = 10.0;
+        let n = SVector::<f64, 6>::repeat(5.0);
+        let free = p.derivative(0.0, &xp, &n).unwrap();
+        let d = p.derivative_forced(0.0, &xp, &n, &w).unwrap();
+        let expected = p.vessel().mass_matrix_inverse() * Vector3::new(5e4, -1e4, 2e5);
+        for i in 0..3 {
+            assert_relative_eq!(d[3 + i] - free[3 + i], expected[i], max_relative = 1e-9);
+        }
+        // Heave, roll and pitch have nothing to act on: refused, not dropped.
+        for k in 2..5 {
+            let mut bad = nalgebra::Vector6::zeros();
+            bad[k] = 1.0;
+            assert!(matches!(
+                ship.derivative_forced(0.0, &x, &tau, &bad),
+                Err(Error::Unsupported { .. })
+            ));
+            assert!(p.derivative_forced(0.0, &xp, &n, &bad).is_err());
         }
     }
 }
