@@ -66,11 +66,11 @@ rust-checks:
 	cargo publish --dry-run -p marine-core --allow-dirty
 
 nostd:
-	cargo build -p marine-core --no-default-features
+	cargo build -p marine-core --no-default-features --features libm
 	@if rustup target list --installed 2>/dev/null | grep -q thumbv7em-none-eabihf \
 	    || timeout 180 rustup target add thumbv7em-none-eabihf >/dev/null 2>&1; then \
-	  echo "cargo build -p marine-core --no-default-features --target thumbv7em-none-eabihf"; \
-	  cargo build -p marine-core --no-default-features --target thumbv7em-none-eabihf; \
+	  echo "cargo build -p marine-core --no-default-features --features libm --target thumbv7em-none-eabihf"; \
+	  cargo build -p marine-core --no-default-features --features libm --target thumbv7em-none-eabihf; \
 	else \
 	  echo "SKIPPED no_std target build: rustup could not install thumbv7em-none-eabihf"; \
 	fi

@@ -58,15 +58,20 @@
 //! The [`prelude`] imports the model layer, the environment and the simulation loops at once.
 //!
 //! ## Features
-//! * `std` (default): the standard library; implies `alloc`.
+//! * `std` (default): the standard library; implies `alloc`. Also the maths backend: `sin`,
+//!   `cos`, `sqrt`, … of [`Real`] come from `std`.
+//! * `libm`: the maths backend without `std`, from the `libm` crate (nalgebra's `libm`); a
+//!   bare-metal build enables it: `default-features = false, features = ["libm"]`. One of `std`
+//!   and `libm` must be on (a compile error says so otherwise); with both, `std`'s maths is used
+//!   and the numbers are those of a `std` build (see [`real`]).
 //! * `alloc`: heap types without `std`: `Box<dyn Vessel>`, [`DynModel`](model::DynModel),
 //!   the model registry.
 //! * `config`: craft descriptions in TOML and JSON ([`config`]); needs `std`.
 //! * `linearize`: exact Jacobians by forward-mode automatic differentiation (`num-dual`); needs
 //!   `std`.
 //!
-//! Without default features the crate is `no_std` and builds for `thumbv7em-none-eabihf`
-//! (Cortex-M4F) in `f32` or `f64`.
+//! With `default-features = false, features = ["libm"]` the crate is `no_std` and builds for
+//! `thumbv7em-none-eabihf` (Cortex-M4F) in `f32` or `f64`.
 //!
 //! ## Example: a vessel model and a model-based controller
 //! ```

@@ -2,6 +2,20 @@
 //!
 //! All physics is written once, generic over [`Real`]: `f64` (the default everywhere), `f32` for
 //! single-precision FPUs such as the Cortex-M4F, and dual numbers for exact Jacobians.
+//!
+//! **The maths backend.** [`Real`]'s `sin`, `cos`, `sqrt`, `exp`, … are nalgebra's
+//! `RealField`/`ComplexField` from simba, implemented for `f32`/`f64` by the standard library
+//! (feature `std`) or by the `libm` crate (feature `libm`, for `no_std`). One of the two features
+//! must be on; with both (feature unification), simba uses `std` and `libm` is inert, so the
+//! numbers of a `std` build do not depend on `libm`. (nalgebra's separate `libm-force` would
+//! make `libm` win even with `std`; this crate does not enable it.)
+
+#[cfg(not(any(feature = "std", feature = "libm")))]
+compile_error!(
+    "marine-core needs a maths backend for sin, cos, sqrt, …: enable the `std` feature (the \
+     default) or, without the standard library, the `libm` feature: \
+     marine-core = { version = \"0.1\", default-features = false, features = [\"libm\"] }"
+);
 
 use nalgebra::RealField;
 
