@@ -3,9 +3,11 @@
 //! `HYDRO/cylinderDrag`).
 //!
 //! These are the only table look-ups of the module: piecewise-linear interpolation in `const`
-//! tables, held constant outside them.
+//! tables, held constant outside them. Each table is also built at compile time in `f32`
+//! ([`Table`]), so an `f32` look-up converts nothing at run time.
 
-use super::{finite, interp_clamped, positive};
+use super::table::{StaticTable, Table};
+use super::{finite, positive};
 use crate::error::Result;
 use crate::real::{Real, cst};
 
@@ -64,8 +66,29 @@ pub fn hoerner<T: Real>(beam: T, draft: T) -> Result<T> {
             expected: ">= 0",
         });
     }
-    Ok(interp_clamped(&HOERNER_TABLE, b / (cst::<T>(2.0) * t)))
+    Ok(HOERNER.interp(b / (cst::<T>(2.0) * t)))
 }
+
+/// [`HOERNER_TABLE`] in `f64` and `f32`.
+pub(crate) static HOERNER: StaticTable<20> = StaticTable {
+    f64: &Table::exact(HOERNER_TABLE),
+    f32: &Table::rounded(HOERNER_TABLE),
+};
+/// [`CYLINDER_DRAG_TABLE`] in `f64` and `f32`.
+pub(crate) static CYLINDER_DRAG: StaticTable<28> = StaticTable {
+    f64: &Table::exact(CYLINDER_DRAG_TABLE),
+    f32: &Table::rounded(CYLINDER_DRAG_TABLE),
+};
+/// [`CYLINDER_KAPPA_SUBCRITICAL`] in `f64` and `f32`.
+pub(crate) static KAPPA_SUBCRITICAL: StaticTable<7> = StaticTable {
+    f64: &Table::exact(CYLINDER_KAPPA_SUBCRITICAL),
+    f32: &Table::rounded(CYLINDER_KAPPA_SUBCRITICAL),
+};
+/// [`CYLINDER_KAPPA_SUPERCRITICAL`] in `f64` and `f32`.
+pub(crate) static KAPPA_SUPERCRITICAL: StaticTable<7> = StaticTable {
+    f64: &Table::exact(CYLINDER_KAPPA_SUPERCRITICAL),
+    f32: &Table::rounded(CYLINDER_KAPPA_SUPERCRITICAL),
+};
 
 /// Drag coefficient of an infinitely long smooth circular cylinder versus Reynolds number,
 /// through the drag crisis (Hoerner 1965, ch. 3, Fig. 7; the same points as MSS `cylinderDrag`).
@@ -158,11 +181,11 @@ pub fn cylinder_drag_2d<T: Real>(reynolds: T, slenderness: T) -> Result<T> {
             expected: ">= 0",
         });
     }
-    let cd = interp_clamped(&CYLINDER_DRAG_TABLE, re);
+    let cd = CYLINDER_DRAG.interp(re);
     let kappa = if re < cst(2.0e5) {
-        interp_clamped(&CYLINDER_KAPPA_SUBCRITICAL, ld)
+        KAPPA_SUBCRITICAL.interp(ld)
     } else {
-        interp_clamped(&CYLINDER_KAPPA_SUPERCRITICAL, ld)
+        KAPPA_SUPERCRITICAL.interp(ld)
     };
     Ok(cd * kappa)
 }

@@ -17,6 +17,8 @@
 //! * [`vessel_periods`](mod@vessel_periods): natural periods in heave, roll and pitch from frequency-dependent added
 //!   mass and damping (MSS `vesselPeriods`, `'decoupled'` and `'coupled'` methods), and the modal
 //!   properties of a linear model (MSS `modalFromMDG`).
+//! * [`table`](mod@table): piecewise-linear coefficient tables stored in the scalar type
+//!   ([`Table`]), so that an `f32` look-up does no `f64` work.
 //!
 //! Density `ρ` and kinematic viscosity `ν` always come from an [`Environment`](crate::Environment)
 //! argument. Where MSS hard-codes them (ρ = 1025 or 1026 kg/m³, ν = 10⁻⁶ m²/s) a caller that wants
@@ -31,6 +33,7 @@ pub mod ittc;
 pub mod lift_drag;
 pub mod spheroid;
 pub mod surge_damping;
+pub mod table;
 pub mod vessel_periods;
 pub mod wageningen;
 
@@ -49,6 +52,7 @@ pub use lift_drag::{
 };
 pub use spheroid::{spheroid_coriolis_force, spheroid_inertia, spheroid_mass, spheroid_rigid_body};
 pub use surge_damping::{SurgeDamping, SurgeQuadratic, surge_damping};
+pub use table::Table;
 pub use vessel_periods::{
     ModalProperties, NaturalPeriods, modal_from_mdg, vessel_periods, vessel_periods_coupled,
 };
@@ -89,27 +93,4 @@ pub(crate) fn density<T: Real>(env: &crate::Environment<T>) -> Result<T> {
 /// The kinematic viscosity of `env`, checked `> 0`.
 pub(crate) fn viscosity<T: Real>(env: &crate::Environment<T>) -> Result<T> {
     positive("kinematic_viscosity", env.kinematic_viscosity)
-}
-
-/// Piecewise-linear interpolation in a `const` table of `(x, y)` rows sorted by `x`, holding the
-/// end values outside the table. The one table look-up of the module (used by
-/// [`hoerner`] and [`cylinder_drag_2d`]); MATLAB's `interp1(…, 'linear')` inside the table.
-pub(crate) fn interp_clamped<T: Real>(table: &[(f64, f64)], x: T) -> T {
-    let (x0, y0) = table[0];
-    if x <= crate::real::cst(x0) {
-        return crate::real::cst(y0);
-    }
-    for w in table.windows(2) {
-        let ((xa, ya), (xb, yb)) = (w[0], w[1]);
-        if x <= crate::real::cst(xb) {
-            let (xa, ya, xb, yb) = (
-                crate::real::cst::<T>(xa),
-                crate::real::cst::<T>(ya),
-                crate::real::cst::<T>(xb),
-                crate::real::cst::<T>(yb),
-            );
-            return ya + (x - xa) * ((yb - ya) / (xb - xa));
-        }
-    }
-    crate::real::cst(table[table.len() - 1].1)
 }
