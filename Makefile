@@ -10,7 +10,7 @@ PIP    := $(VENV)/bin/pip
 WHEELS := target/wheels
 PY_DEPS := "maturin>=1.9.4,<2" "numpy>=1.22" "pytest>=7" "scipy>=1.8" "pandas>=1.5" "matplotlib>=3.5" "control>=0.10" "ruff>=0.6" "mypy>=1.10" "hypothesis>=6"
 
-.PHONY: demo test venv wheel sdist abi3-smoke rust-checks nostd python-checks bench clean
+.PHONY: demo test venv wheel sdist abi3-smoke rust-checks nostd flash-size python-checks bench clean
 
 # The oldest and newest CPython the abi3 wheel is smoke-tested on (found under pyenv or on PATH;
 # a missing one is reported as SKIPPED).
@@ -65,15 +65,24 @@ rust-checks:
 	RUSTDOCFLAGS="-D warnings" cargo doc -p marine-core --no-deps --all-features
 	cargo publish --dry-run -p marine-core --allow-dirty
 
+# The no_std builds (host, and Cortex-M4F with the `libm` maths backend), then the flash-size
+# probe (tests/embedded: REMUS 100 in f32 plus one RK4 step), which fails when the flash grows
+# past its budget or f64 arithmetic appears in the f32 path.
 nostd:
 	cargo build -p marine-core --no-default-features --features libm
 	@if rustup target list --installed 2>/dev/null | grep -q thumbv7em-none-eabihf \
 	    || timeout 180 rustup target add thumbv7em-none-eabihf >/dev/null 2>&1; then \
 	  echo "cargo build -p marine-core --no-default-features --features libm --target thumbv7em-none-eabihf"; \
-	  cargo build -p marine-core --no-default-features --features libm --target thumbv7em-none-eabihf; \
+	  cargo build -p marine-core --no-default-features --features libm --target thumbv7em-none-eabihf || exit 1; \
+	  echo "tests/embedded/flash_size.sh"; \
+	  tests/embedded/flash_size.sh || exit 1; \
 	else \
-	  echo "SKIPPED no_std target build: rustup could not install thumbv7em-none-eabihf"; \
+	  echo "SKIPPED no_std target build and flash-size probe: rustup could not install thumbv7em-none-eabihf"; \
 	fi
+
+# Flash size of REMUS 100 in f32 plus one RK4 step on thumbv7em-none-eabihf (see README).
+flash-size:
+	tests/embedded/flash_size.sh
 
 python-checks: wheel sdist abi3-smoke
 	$(VENV)/bin/ruff check python examples benches/python

@@ -71,7 +71,9 @@
 //!   `std`.
 //!
 //! With `default-features = false, features = ["libm"]` the crate is `no_std` and builds for
-//! `thumbv7em-none-eabihf` (Cortex-M4F) in `f32` or `f64`.
+//! `thumbv7em-none-eabihf` (Cortex-M4F) in `f32` or `f64`. A REMUS 100 in `f32` plus one RK4
+//! step takes 22 412 B of flash there (`tests/embedded`, `make flash-size`; the crate README's
+//! "Embedded use" section has the details).
 //!
 //! ## Example: a vessel model and a model-based controller
 //! ```
