@@ -32,6 +32,12 @@ pub trait DynModel {
     /// The number of leading position states (for semi-implicit Euler).
     fn position_len(&self) -> usize;
 
+    /// The limits `(min, max)` the model saturates input `i` to (see
+    /// [`Model::input_limits`]); `None` past the inputs. The default reads the signature.
+    fn input_limits(&self, i: usize) -> Option<(f64, f64)> {
+        self.signature().inputs.get(i).map(|s| (s.min, s.max))
+    }
+
     /// `ẋ = f(t, x, u)`, or under the external force `w` (N, N·m), into `xdot`.
     ///
     /// # Errors
@@ -369,6 +375,9 @@ impl<M: Model<f64, NX, NU>, const NX: usize, const NU: usize> DynModel for Erase
     fn quaternion_index(&self) -> Option<usize> {
         self.0.quaternion_index()
     }
+    fn input_limits(&self, i: usize) -> Option<(f64, f64)> {
+        self.0.input_limits(i)
+    }
     fn position_len(&self) -> usize {
         self.0.position_len()
     }
@@ -537,6 +546,9 @@ impl<V: Vessel<f64>> DynModel for VesselModel<V> {
     }
     fn position_len(&self) -> usize {
         self.form.pose_len()
+    }
+    fn input_limits(&self, i: usize) -> Option<(f64, f64)> {
+        self.vessel.input_limits(i)
     }
     fn derivative_into(
         &self,

@@ -415,6 +415,10 @@ macro_rules! form_adapter {
                 form_signature(&self.vessel, $form)
             }
 
+            fn input_limits(&self, i: usize) -> Option<(f64, f64)> {
+                self.vessel.input_limits(i)
+            }
+
             fn quaternion_index(&self) -> Option<usize> {
                 match $form {
                     AttitudeForm::Euler => None,
@@ -476,142 +480,8 @@ macro_rules! vessel_forms {
             assert!($sig.actuator_states.len() + 13 == $nq);
         };
 
-        impl<T: $crate::real::Real> $crate::model::Model<T, $ne, $nu> for $ty<T> {
-            #[inline]
-            fn derivative(
-                &self,
-                t: T,
-                x: &nalgebra::SVector<T, $ne>,
-                u: &nalgebra::SVector<T, $nu>,
-            ) -> $crate::error::Result<nalgebra::SVector<T, $ne>> {
-                $crate::model::vessel_derivative_sized(
-                    self,
-                    $crate::model::AttitudeForm::Euler,
-                    t,
-                    x,
-                    u,
-                    &nalgebra::Vector6::zeros(),
-                )
-            }
-
-            #[inline]
-            fn derivative_forced(
-                &self,
-                t: T,
-                x: &nalgebra::SVector<T, $ne>,
-                u: &nalgebra::SVector<T, $nu>,
-                w: &nalgebra::Vector6<T>,
-            ) -> $crate::error::Result<nalgebra::SVector<T, $ne>> {
-                $crate::model::vessel_derivative_sized(
-                    self,
-                    $crate::model::AttitudeForm::Euler,
-                    t,
-                    x,
-                    u,
-                    w,
-                )
-            }
-
-            #[inline]
-            fn position_rate(
-                &self,
-                _t: T,
-                x: &nalgebra::SVector<T, $ne>,
-                _u: &nalgebra::SVector<T, $nu>,
-            ) -> $crate::error::Result<nalgebra::SVector<T, $ne>> {
-                $crate::model::pose_rate($crate::model::AttitudeForm::Euler, x)
-            }
-
-            #[inline]
-            fn semi_implicit_euler_step(
-                &self,
-                t: T,
-                x: &nalgebra::SVector<T, $ne>,
-                u: &nalgebra::SVector<T, $nu>,
-                w: Option<&nalgebra::Vector6<T>>,
-                h: T,
-            ) -> Option<$crate::error::Result<nalgebra::SVector<T, $ne>>> {
-                Some($crate::model::vessel_semi_implicit_euler_sized(
-                    self,
-                    t,
-                    x,
-                    u,
-                    w.unwrap_or(&nalgebra::Vector6::zeros()),
-                    h,
-                ))
-            }
-
-            fn signature(&self) -> $crate::model::Signature {
-                $crate::model::form_signature(self, $crate::model::AttitudeForm::Euler)
-            }
-
-            fn quaternion_index(&self) -> Option<usize> {
-                None
-            }
-
-            fn position_len(&self) -> usize {
-                6
-            }
-        }
-
-        impl<T: $crate::real::Real> $crate::model::Model<T, $nq, $nu> for $ty<T> {
-            #[inline]
-            fn derivative(
-                &self,
-                t: T,
-                x: &nalgebra::SVector<T, $nq>,
-                u: &nalgebra::SVector<T, $nu>,
-            ) -> $crate::error::Result<nalgebra::SVector<T, $nq>> {
-                $crate::model::vessel_derivative_sized(
-                    self,
-                    $crate::model::AttitudeForm::Quaternion,
-                    t,
-                    x,
-                    u,
-                    &nalgebra::Vector6::zeros(),
-                )
-            }
-
-            #[inline]
-            fn derivative_forced(
-                &self,
-                t: T,
-                x: &nalgebra::SVector<T, $nq>,
-                u: &nalgebra::SVector<T, $nu>,
-                w: &nalgebra::Vector6<T>,
-            ) -> $crate::error::Result<nalgebra::SVector<T, $nq>> {
-                $crate::model::vessel_derivative_sized(
-                    self,
-                    $crate::model::AttitudeForm::Quaternion,
-                    t,
-                    x,
-                    u,
-                    w,
-                )
-            }
-
-            #[inline]
-            fn position_rate(
-                &self,
-                _t: T,
-                x: &nalgebra::SVector<T, $nq>,
-                _u: &nalgebra::SVector<T, $nu>,
-            ) -> $crate::error::Result<nalgebra::SVector<T, $nq>> {
-                $crate::model::pose_rate($crate::model::AttitudeForm::Quaternion, x)
-            }
-
-            fn signature(&self) -> $crate::model::Signature {
-                $crate::model::form_signature(self, $crate::model::AttitudeForm::Quaternion)
-            }
-
-            fn quaternion_index(&self) -> Option<usize> {
-                Some(3)
-            }
-
-            fn position_len(&self) -> usize {
-                7
-            }
-        }
+        $crate::model::vessel_forms!(@form $ty, $ne, $nu, Euler, None, 6);
+        $crate::model::vessel_forms!(@form $ty, $nq, $nu, Quaternion, Some(3), 7);
 
         impl<T: $crate::real::Real> $ty<T> {
             /// The model as the state-space model with Euler angles,
@@ -624,6 +494,96 @@ macro_rules! vessel_forms {
             #[doc = concat!("`x = [p; q; ν; x_act]` (", stringify!($nq), " states, ", stringify!($nu), " inputs).")]
             pub fn quaternion(&self) -> $crate::model::Quaternion<&Self, $nq, $nu> {
                 $crate::model::Quaternion::new_unchecked(self)
+            }
+        }
+    };
+    (@form $ty:ident, $nx:literal, $nu:literal, $form:ident, $quaternion:expr, $positions:literal) => {
+        impl<T: $crate::real::Real> $crate::model::Model<T, $nx, $nu> for $ty<T> {
+            #[inline]
+            fn derivative(
+                &self,
+                t: T,
+                x: &nalgebra::SVector<T, $nx>,
+                u: &nalgebra::SVector<T, $nu>,
+            ) -> $crate::error::Result<nalgebra::SVector<T, $nx>> {
+                $crate::model::vessel_derivative_sized(
+                    self,
+                    $crate::model::AttitudeForm::$form,
+                    t,
+                    x,
+                    u,
+                    &nalgebra::Vector6::zeros(),
+                )
+            }
+
+            #[inline]
+            fn derivative_forced(
+                &self,
+                t: T,
+                x: &nalgebra::SVector<T, $nx>,
+                u: &nalgebra::SVector<T, $nu>,
+                w: &nalgebra::Vector6<T>,
+            ) -> $crate::error::Result<nalgebra::SVector<T, $nx>> {
+                $crate::model::vessel_derivative_sized(
+                    self,
+                    $crate::model::AttitudeForm::$form,
+                    t,
+                    x,
+                    u,
+                    w,
+                )
+            }
+
+            #[inline]
+            fn position_rate(
+                &self,
+                _t: T,
+                x: &nalgebra::SVector<T, $nx>,
+                _u: &nalgebra::SVector<T, $nu>,
+            ) -> $crate::error::Result<nalgebra::SVector<T, $nx>> {
+                $crate::model::pose_rate($crate::model::AttitudeForm::$form, x)
+            }
+
+            /// The Euler form shares `R(Θ)`, `T(Θ)` between the two evaluations; the
+            /// quaternion form takes the generic step (its projection between them).
+            #[inline]
+            fn semi_implicit_euler_step(
+                &self,
+                t: T,
+                x: &nalgebra::SVector<T, $nx>,
+                u: &nalgebra::SVector<T, $nu>,
+                w: Option<&nalgebra::Vector6<T>>,
+                h: T,
+            ) -> Option<$crate::error::Result<nalgebra::SVector<T, $nx>>> {
+                match $crate::model::AttitudeForm::$form {
+                    $crate::model::AttitudeForm::Euler => {
+                        Some($crate::model::vessel_semi_implicit_euler_sized(
+                            self,
+                            t,
+                            x,
+                            u,
+                            w.unwrap_or(&nalgebra::Vector6::zeros()),
+                            h,
+                        ))
+                    }
+                    $crate::model::AttitudeForm::Quaternion => None,
+                }
+            }
+
+            fn signature(&self) -> $crate::model::Signature {
+                $crate::model::form_signature(self, $crate::model::AttitudeForm::$form)
+            }
+
+            fn input_limits(&self, i: usize) -> Option<(f64, f64)> {
+                <Self as $crate::model::Vessel<T>>::input_limits(self, i)
+            }
+
+            fn quaternion_index(&self) -> Option<usize> {
+                $quaternion
+            }
+
+            fn position_len(&self) -> usize {
+                $positions
             }
         }
     };

@@ -210,6 +210,13 @@ pub trait Vessel<T: Real = f64> {
         self.environment().current
     }
 
+    /// The limits `(min, max)` this vessel saturates input `i` to (unit of the input; `(−∞, ∞)`
+    /// for none), `None` for an index past the inputs. The default reads the signature's
+    /// [`InputSpec`]; a vessel whose limits are set at construction overrides it.
+    fn input_limits(&self, i: usize) -> Option<(f64, f64)> {
+        self.signature().inputs.get(i).map(|s| (s.min, s.max))
+    }
+
     /// The velocity of the current at time `t` (s) in `{n}`,
     /// `v_cⁿ = [V_c cos β_c, V_c sin β_c, w_c]` (m/s), which the state-space forms give the
     /// [`Body`]. The default is `current_at(t).velocity_ned()`; a vessel with a constant current
@@ -280,6 +287,9 @@ macro_rules! forward_vessel {
         }
         fn current_velocity_at(&self, t: T) -> Vector3<T> {
             (**self).current_velocity_at(t)
+        }
+        fn input_limits(&self, i: usize) -> Option<(f64, f64)> {
+            (**self).input_limits(i)
         }
         fn forces(&self, body: &Body<'_, T>, u: &[T]) -> Result<Forces<T>> {
             (**self).forces(body, u)
@@ -392,6 +402,9 @@ impl<T: Real, V: Vessel<T>, F: Fn(T) -> Current<T>> Vessel<T> for TimeVaryingCur
     }
     fn current_at(&self, t: T) -> Current<T> {
         (self.current)(t)
+    }
+    fn input_limits(&self, i: usize) -> Option<(f64, f64)> {
+        self.vessel.input_limits(i)
     }
     fn forces(&self, body: &Body<'_, T>, u: &[T]) -> Result<Forces<T>> {
         self.vessel.forces(body, u)

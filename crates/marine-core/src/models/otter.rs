@@ -511,6 +511,14 @@ pub const SIGNATURE: VesselSignature = VesselSignature {
 impl<T: Real> Vessel<T> for Otter<T> {
     vessel_accessors!(SIGNATURE);
 
+    /// Both shafts at this instance's `[n_min, n_max]` (rad/s), which depend on the gravity.
+    fn input_limits(&self, i: usize) -> Option<(f64, f64)> {
+        (i < 2).then(|| {
+            let (lo, hi) = self.shaft.limits();
+            (crate::real::to_f64(lo), crate::real::to_f64(hi))
+        })
+    }
+
     fn forces(&self, body: &Body<'_, T>, _u: &[T]) -> Result<Forces<T>> {
         let mut f = self.terms(body)?;
         f.current_inertia = self.m * body.nu_c_dot;
@@ -834,5 +842,25 @@ mod tests {
         for i in 0..14 {
             assert!((f[i] as f64 - f64_[i]).abs() <= 1e-3 * (1.0 + f64_[i].abs()));
         }
+    }
+
+    #[test]
+    fn input_limits_follow_the_gravity() {
+        use crate::model::erase;
+        let earth =
+            Otter::new(25.0, Vector3::new(0.05, 0.0, -0.35), Environment::default()).unwrap();
+        let (lo, hi) = earth.propeller_limits();
+        assert_eq!(Model::<f64, 14, 2>::input_limits(&earth, 1), Some((lo, hi)));
+        let env = Environment {
+            gravity: 3.7,
+            ..Default::default()
+        };
+        let mars = Otter::new(25.0, Vector3::new(0.05, 0.0, -0.35), env).unwrap();
+        let (lo_m, hi_m) = Model::<f64, 15, 2>::input_limits(&mars, 0).unwrap();
+        // n_max = √(24.4 g / 2k₊) scales with √g.
+        assert_relative_eq!(hi_m / hi, (3.7f64 / 9.81).sqrt(), max_relative = 1e-3);
+        assert!(lo_m > lo);
+        assert_eq!(erase::<_, 14, 2>(mars).input_limits(1), Some((lo_m, hi_m)));
+        assert_eq!(Model::<f64, 14, 2>::input_limits(&earth, 2), None);
     }
 }

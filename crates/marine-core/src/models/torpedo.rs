@@ -432,8 +432,9 @@ const N_MAX: f64 = 1525.0 * 2.0 * core::f64::consts::PI / 60.0;
 /// Name, inputs (commands) and actuator states of the torpedo with the fins and servos of
 /// [`Torpedo::new`]. Limits, roles and signs are those of the default vehicle: a model built with
 /// [`Torpedo::with_fins`], [`Torpedo::with_fin_servo`] or [`Torpedo::with_shaft_dynamics`]
-/// reports the same constant (its actual limits are in [`Torpedo::fin_servo`] and
-/// [`Torpedo::shaft_dynamics`], its fins in [`Torpedo::fins`]). Signs, from the fins' lift
+/// reports the same constant; its actual limits come from `input_limits` (of [`Vessel`] and of
+/// its state-space forms), also in [`Torpedo::fin_servo`] and [`Torpedo::shaft_dynamics`], its
+/// fins in [`Torpedo::fins`]. Signs, from the fins' lift
 /// directions at `x = −a` (checked in the tests): a positive top rudder (`γ = 270°`, lift to
 /// port) turns the vehicle to starboard (`+1`), a positive bottom rudder (`γ = 90°`) to port
 /// (`−1`); a positive port stern plane (`γ = 180°`, lift down) pitches the nose up (`+1`), a
@@ -494,6 +495,17 @@ pub const SIGNATURE: VesselSignature = VesselSignature {
 /// are the servo and shaft lags `ẋ = (sat(x_cmd) − x)/T` ([`FirstOrderLag::rate`]).
 impl<T: Real> Vessel<T> for Torpedo<T> {
     vessel_accessors!(SIGNATURE);
+
+    /// The four fins at the fin servo's limits (rad), the shaft at the shaft lag's (rad/s):
+    /// those of this instance ([`Torpedo::with_fin_servo`], [`Torpedo::with_shaft_dynamics`]).
+    fn input_limits(&self, i: usize) -> Option<(f64, f64)> {
+        let (lo, hi) = match i {
+            0..=3 => self.fin_servo.limits(),
+            4 => self.shaft.limits(),
+            _ => return None,
+        };
+        Some((crate::real::to_f64(lo), crate::real::to_f64(hi)))
+    }
 
     fn forces(&self, body: &Body<'_, T>, _u: &[T]) -> Result<Forces<T>> {
         let mut f = self.terms(body)?;
@@ -819,5 +831,30 @@ mod tests {
         let f = Model::<f32, 17, 5>::derivative(&m, 0.0, &x, &SVector::repeat(0.1)).unwrap();
         assert!(f.iter().all(|v| v.is_finite()));
         assert!(f[6] > 0.0);
+    }
+
+    #[test]
+    fn input_limits_are_the_instance_limits() {
+        use crate::actuators::FirstOrderLag;
+        use crate::model::{Model, erase};
+        let m = auv();
+        let (d, n) = (DELTA_MAX, N_MAX);
+        for (i, expected) in [(0, (-d, d)), (3, (-d, d)), (4, (-n, n))] {
+            let got = Model::<f64, 17, 5>::input_limits(&m, i).unwrap();
+            assert_relative_eq!(got.0, expected.0, max_relative = 1e-15);
+            assert_relative_eq!(got.1, expected.1, max_relative = 1e-15);
+        }
+        assert_eq!(Model::<f64, 17, 5>::input_limits(&m, 5), None);
+        // Other fins and shaft: the instance says so, in both forms and erased; the signature
+        // keeps the library's constants.
+        let custom = auv()
+            .with_fin_servo(FirstOrderLag::new(0.1, -0.2, 0.3, None).unwrap())
+            .with_shaft_dynamics(FirstOrderLag::new(0.1, 0.0, 100.0, None).unwrap());
+        assert_eq!(custom.euler().input_limits(1), Some((-0.2, 0.3)));
+        assert_eq!(custom.quaternion().input_limits(4), Some((0.0, 100.0)));
+        let erased = erase::<_, 18, 5>(custom.clone());
+        assert_eq!(erased.input_limits(2), Some((-0.2, 0.3)));
+        assert_eq!(erased.input_limits(4), Some((0.0, 100.0)));
+        assert_eq!(erased.signature().inputs[4].max, N_MAX);
     }
 }
