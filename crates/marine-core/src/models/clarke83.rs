@@ -391,22 +391,24 @@ impl<T: Real> Model<T, 6, 2> for Clarke83<T> {
     /// [`Error::NonFinite`] if the derivative is not finite.
     #[inline]
     fn derivative(&self, _t: T, x: &SVector<T, 6>, u: &SVector<T, 2>) -> Result<SVector<T, 6>> {
-        let (s, c) = x[2].sin_cos();
-        let nu = Vector3::new(x[3], x[4], x[5]);
-        let a = self.acceleration_sc(s, c, &nu, u);
-        let xdot = SVector::<T, 6>::new(
-            c * nu.x - s * nu.y,
-            s * nu.x + c * nu.y,
-            nu.z,
-            a.x,
-            a.y,
-            a.z,
-        );
-        if crate::real::all_finite(xdot.iter()) {
-            Ok(xdot)
-        } else {
-            Err(Error::NonFinite { name: "x or u" })
-        }
+        self.derivative_with(x, u, None)
+    }
+
+    /// `ẋ` under the external force `w`: `ν̇` gains `M⁻¹ [X, Y, N]`
+    /// ([`horizontal_force`](crate::model::horizontal_force)).
+    ///
+    /// # Errors
+    /// As [`Model::derivative`]; [`Error::Unsupported`] for a non-zero `Z`, `K` or `M`.
+    #[inline]
+    fn derivative_forced(
+        &self,
+        _t: T,
+        x: &SVector<T, 6>,
+        u: &SVector<T, 2>,
+        w: &nalgebra::Vector6<T>,
+    ) -> Result<SVector<T, 6>> {
+        let f = crate::model::horizontal_force(w)?;
+        self.derivative_with(x, u, Some(&f))
     }
 
     #[inline]
@@ -424,6 +426,37 @@ impl<T: Real> Model<T, 6, 2> for Clarke83<T> {
 
     fn position_len(&self) -> usize {
         3
+    }
+}
+
+impl<T: Real> Clarke83<T> {
+    /// `ẋ = [R(ψ) ν; ν̇]`, with `M⁻¹ f` added to `ν̇` for an external force `f = [X, Y, N]`.
+    #[inline(always)]
+    fn derivative_with(
+        &self,
+        x: &SVector<T, 6>,
+        u: &SVector<T, 2>,
+        f: Option<&Vector3<T>>,
+    ) -> Result<SVector<T, 6>> {
+        let (s, c) = x[2].sin_cos();
+        let nu = Vector3::new(x[3], x[4], x[5]);
+        let mut a = self.acceleration_sc(s, c, &nu, u);
+        if let Some(f) = f {
+            a += self.m_inv * f;
+        }
+        let xdot = SVector::<T, 6>::new(
+            c * nu.x - s * nu.y,
+            s * nu.x + c * nu.y,
+            nu.z,
+            a.x,
+            a.y,
+            a.z,
+        );
+        if crate::real::all_finite(xdot.iter()) {
+            Ok(xdot)
+        } else {
+            Err(Error::NonFinite { name: "x or u" })
+        }
     }
 }
 
@@ -566,5 +599,27 @@ mod tests {
         assert_eq!(r, Clarke83Params::<f64>::mss_example().rudder);
         let s32 = Clarke83::<f32>::new(Clarke83Params::mss_example(), Environment::default());
         assert!(s32.is_ok());
+    }
+
+    #[test]
+    fn external_force_adds_m_inverse_times_it() {
+        let ship = ship();
+        let x = SVector::<f64, 6>::new(0.0, 0.0, 0.4, 5.0, 0.2, 0.01);
+        let u = nalgebra::Vector2::new(2e4, 0.1);
+        let w = nalgebra::Vector6::new(1e4, -2e3, 0.0, 0.0, 0.0, 3e4);
+        let free = ship.derivative(0.0, &x, &u).unwrap();
+        let forced = ship.derivative_forced(0.0, &x, &u, &w).unwrap();
+        let m = ship.mass_matrix();
+        let dnu = Vector3::new(
+            forced[3] - free[3],
+            forced[4] - free[4],
+            forced[5] - free[5],
+        );
+        // M Δν̇ = [X, Y, N].
+        assert_relative_eq!(m * dnu, Vector3::new(1e4, -2e3, 3e4), max_relative = 1e-9);
+        assert_eq!(forced.fixed_rows::<3>(0), free.fixed_rows::<3>(0));
+        let mut heave = nalgebra::Vector6::zeros();
+        heave[2] = 1.0;
+        assert!(ship.derivative_forced(0.0, &x, &u, &heave).is_err());
     }
 }
