@@ -531,7 +531,12 @@ class Model:
     """
 
     def derivative(self, x: ArrayLike, u: ArrayLike, t: float = 0.0) -> _F:
-        """``x_dot = f(t, x, u)``; the attitude form is picked by ``len(x)``; every value finite."""
+        """``x_dot = f(t, x, u)``; the attitude form is picked by ``len(x)``; every value finite.
+
+        A shaft command above ``unit_checks.SHAFT_FACTOR`` times its limit is reported
+        (:class:`MarineWarning` by default, see :mod:`marine_dynamics.unit_checks`)."""
+    def _derivative_unchecked(self, x: ArrayLike, u: ArrayLike, t: float = 0.0) -> _F:
+        """``derivative`` without the shaft-command unit check (the ``mss`` layer's units)."""
     def vessel_terms(self, x: ArrayLike, u: ArrayLike, t: float = 0.0) -> dict[str, _F]:
         """``M``, ``M^-1`` and the force terms (``coriolis``, ``damping``, ``restoring``,
         ``actuator``, ``current_inertia``, ``net = M nu_dot``) of a 6-DOF model at ``(t, x, u)``."""
@@ -582,6 +587,9 @@ class Model:
     @property
     def roles(self) -> dict[str, dict[str, int]]:
         """``{"states": {role: index}, "inputs": {role: index}}`` (first index of each role)."""
+    @property
+    def shaft_inputs(self) -> list[tuple[int, float]]:
+        """``(index, limit in rad/s)`` of each shaft-speed input the rpm-for-rad/s check watches."""
     @property
     def model_name(self) -> str:
         """The model's family name in the core registry (``"remus100"``, ``"norrbin"``, ...)."""

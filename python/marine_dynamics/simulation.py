@@ -19,7 +19,6 @@ from typing import Any
 import numpy as np
 
 from . import _native
-from . import unit_checks as _unit_checks
 from ._types import ArrayLike, FloatArray
 
 __all__ = ["INPUT_NAMES", "STATE_NAMES", "Model", "Simulator", "Trajectory"]
@@ -114,8 +113,11 @@ class Simulator:
         self, craft: Model, dt: float, method: str = "rk4", attitude: str = "euler"
     ) -> None:
         self._sim = _native.Simulator(craft, dt, method, attitude)
-        # Shaft-speed inputs and their limits, for the rpm-for-rad/s check (unit_checks).
-        self._shafts = _unit_checks.shaft_inputs(craft)
+        # Immutable: read once, so that simulate adds as little as possible to the native call.
+        self._dt = self._sim.dt
+        self._n_u = self._sim.n_u
+        self._state_names = tuple(self._sim.state_names)
+        self._input_names = tuple(self._sim.input_names)
 
     @property
     def craft(self) -> Model:
@@ -125,7 +127,7 @@ class Simulator:
     @property
     def dt(self) -> float:
         """The step size (s)."""
-        return self._sim.dt
+        return self._dt
 
     @property
     def method(self) -> str:
@@ -145,17 +147,17 @@ class Simulator:
     @property
     def n_u(self) -> int:
         """The number of inputs (6 for a craft; a model's ``input_names``)."""
-        return self._sim.n_u
+        return self._n_u
 
     @property
     def state_names(self) -> tuple[str, ...]:
         """The state names."""
-        return tuple(self._sim.state_names)
+        return self._state_names
 
     @property
     def input_names(self) -> tuple[str, ...]:
         """The input names."""
-        return tuple(self._sim.input_names)
+        return self._input_names
 
     def step(self, x: ArrayLike, u: ArrayLike, t: float = 0.0) -> FloatArray:
         """One step of ``dt`` from ``x`` with ``u`` held (for closed-loop control from Python).
@@ -171,8 +173,7 @@ class Simulator:
         -------
         ndarray, shape (n_x,)
         """
-        if self._shafts:
-            _unit_checks.check_shaft_vector(self._shafts, u)
+        # The native step checks the shaft commands (unit_checks) while it reads u.
         return self._sim.step(x, u, t)
 
     def rhs(self, t: float, x: ArrayLike, u: ArrayLike) -> FloatArray:
@@ -182,8 +183,6 @@ class Simulator:
         -------
         ndarray, shape (n_x,)
         """
-        if self._shafts:
-            _unit_checks.check_shaft_vector(self._shafts, u)
         return self._sim.rhs(t, x, u)
 
     def simulate(self, x0: ArrayLike, inputs: ArrayLike, t0: float = 0.0) -> Trajectory:
@@ -208,13 +207,14 @@ class Simulator:
         MarineError
             Wrong shapes, non-finite values, or a step that fails (named by its index).
         """
-        # The native call checks the types (no complex, string or masked inputs) first.
+        # The native call checks the types (no complex, string or masked inputs), the shapes and
+        # the shaft commands (unit_checks) in its one pass over the inputs.
         x = self._sim.simulate(x0, inputs, t0)
-        u = np.asarray(inputs, dtype=np.float64)
-        if self._shafts:
-            _unit_checks.check_shaft_array(self._shafts, u)
-        t = float(t0) + self.dt * np.arange(x.shape[0], dtype=np.float64)
-        return Trajectory(t, x, u.reshape(-1, self.n_u), self.state_names, self.input_names)
+        u = inputs if type(inputs) is np.ndarray else np.asarray(inputs)
+        if u.dtype != np.float64:
+            u = u.astype(np.float64)
+        t = float(t0) + self._dt * np.arange(x.shape[0], dtype=np.float64)
+        return Trajectory(t, x, u, self._state_names, self._input_names)
 
     def simulate_closed_loop(
         self,
@@ -284,9 +284,7 @@ class Simulator:
                 raise _native.MarineError(
                     f"controller output at step {k} (t = {t} s) must be finite, got {u}"
                 )
-            if self._shafts:
-                _unit_checks.check_shaft_vector(self._shafts, u)
-            us[k] = u
+            us[k] = u  # the native step checks the shaft commands (unit_checks)
             try:
                 xs[k + 1] = self._sim.step(xs[k], u, t)
             except _native.MarineError as e:
@@ -310,8 +308,6 @@ class Simulator:
         -------
         ndarray, shape (B, N + 1, n_x)
         """
-        if self._shafts:
-            _unit_checks.check_shaft_array(self._shafts, inputs)
         return self._sim.simulate_batch(x0, inputs, t0)
 
     def __repr__(self) -> str:

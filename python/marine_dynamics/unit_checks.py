@@ -7,8 +7,9 @@ errors (the models saturate the shaft, and any angle is a direction), so they ra
 :class:`MarineWarning` (a :class:`UserWarning`) by default:
 
 * a propeller or shaft command above the model's limit by more than :data:`SHAFT_FACTOR` (5)
-  in :class:`~marine_dynamics.Simulator` (``step``, ``rhs``, ``simulate``,
-  ``simulate_closed_loop``, ``simulate_batch``);
+  in a model's ``derivative`` and in :class:`~marine_dynamics.Simulator` (``step``, ``rhs``,
+  ``simulate``, ``simulate_closed_loop``, ``simulate_batch``), checked in Rust while the
+  inputs are read (Python is called only for a command beyond the factor);
 * a direction (rad) outside ``[-2 pi, 2 pi]`` in the model builders of
   :mod:`marine_dynamics.models` (``current_direction``).
 
@@ -44,7 +45,8 @@ __all__ = [
 ]
 
 SHAFT_FACTOR = 5.0
-"""A shaft command above this multiple of the model's limit is reported (rpm for rad/s is 9.55)."""
+"""A shaft command above this multiple of the model's limit is reported (rpm for rad/s is 9.55).
+The native checks use the same constant (``crates/marine-py/src/unit_checks.rs``)."""
 
 _MODES = ("warn", "raise", "ignore")
 _mode = "warn"
@@ -100,40 +102,23 @@ def check_direction(name: str, value: Any, stacklevel: int = 2) -> None:
         )
 
 
-def _attr(obj: Any, name: str) -> Any:
-    a = getattr(obj, name)
-    return a() if callable(a) else a
-
-
-def _shaft_limits(model: Any) -> list[tuple[int, float]]:
-    """``(input index, limit in rad/s)`` of each shaft-speed command of a model, or none."""
-    kind = type(model).__name__
-    if kind == "Remus100":
-        return [(2, float(_attr(model, "input_limits")[1]))]
-    if kind == "NpsAuv":
-        return [(4, float(np.asarray(_attr(model, "actuator_limits"))[4]))]
-    if kind == "Torpedo":
-        return [(4, float(_attr(model, "shaft_dynamics")[1]))]
-    if kind == "Otter":
-        n_min, n_max = _attr(model, "propeller_limits")
-        lim = max(abs(float(n_min)), abs(float(n_max)))
-        return [(0, lim), (1, lim)]
-    if kind in ("Container", "Tanker"):
-        return [(1, float(_attr(model, "max_shaft_speed")))]
-    if kind == "SupplyPropelled":
-        lims = np.abs(np.asarray(_attr(model, "shaft_limits"), dtype=np.float64))
-        per = lims.reshape(lims.shape[0], -1).max(axis=1) if lims.ndim > 1 else lims
-        return [(i, float(v)) for i, v in enumerate(per)]
-    return []
-
-
 def shaft_inputs(model: Any) -> tuple[tuple[int, float], ...]:
     """The shaft-speed inputs of ``model`` as ``(index, limit in rad/s)`` pairs (empty for a
-    model without shaft-speed commands)."""
+    model without shaft-speed commands, or an object that is not a model): the model's own
+    ``Model.shaft_inputs``, which the native checks of ``Model.derivative`` and the
+    :class:`~marine_dynamics.Simulator` use."""
     try:
-        return tuple((i, lim) for i, lim in _shaft_limits(model) if lim > 0)
-    except (AttributeError, TypeError, ValueError, IndexError):
+        pairs = model.shaft_inputs
+        return tuple((int(i), float(lim)) for i, lim in pairs if lim > 0)
+    except (AttributeError, TypeError, ValueError):
         return ()
+
+
+def _native_shaft_report(index: int, worst: float, limit: float, stacklevel: int) -> None:
+    """Called by the native code (``crates/marine-py/src/unit_checks.rs``) only when a shaft
+    command ``worst`` exceeds :data:`SHAFT_FACTOR` times its ``limit``: reports it by the mode.
+    ``stacklevel`` 1 is the Python code that called the native function."""
+    _report(_shaft_message(index, worst, limit), stacklevel + 1)
 
 
 # At most this many elements are scanned in an input array (larger ones are left to the

@@ -77,8 +77,10 @@ def test_forms_names_and_limits() -> None:
     assert len(usv.quaternion_state_names) == 15
     assert usv.input_names == ["n1_cmd", "n2_cmd"]
     n_min, n_max = usv.propeller_limits
-    # Commands beyond the limits are saturated: the shaft rates are (sat(cmd) - n)/T_n.
-    f = usv.derivative(x, [1e4, -1e4])
+    # Commands beyond the limits are saturated: the shaft rates are (sat(cmd) - n)/T_n (and
+    # 1e4 rad/s, 96 x the limit, is reported as a probable rpm).
+    with pytest.warns(md.MarineWarning, match="rpm"):
+        f = usv.derivative(x, [1e4, -1e4])
     assert f[12] == pytest.approx((n_max - 70.0) / 0.1)
     assert f[13] == pytest.approx((n_min - 90.0) / 0.1)
     assert usv.draft == pytest.approx(85.0 / 1025.0 / 0.4, rel=1e-12)

@@ -74,8 +74,9 @@ def test_forms_and_servo_limits() -> None:
     np.testing.assert_allclose(fq[7:], fe[6:], rtol=1e-12, atol=1e-12)
     t_fin, lim = auv.fin_servo
     assert (t_fin, lim) == (0.1, pytest.approx(np.deg2rad(15.0)))
-    # Commands beyond the limit are saturated.
-    f = auv.derivative(x, [1.0, -1.0, 1.0, -1.0, 1e4])
+    # Commands beyond the limit are saturated (and 1e4 rad/s, 63 x the limit, is reported).
+    with pytest.warns(md.MarineWarning, match=r"u\[4\] = 10000 .*rpm"):
+        f = auv.derivative(x, [1.0, -1.0, 1.0, -1.0, 1e4])
     assert f[12] == pytest.approx((lim - 0.1) / 0.1)
     assert f[16] == pytest.approx((1525 * RPM - 1200 * RPM) / 0.1)
     big = np.tile([1.0, -1.0, 1.0, -1.0, 1e4], (200, 1))

@@ -26,6 +26,7 @@ mod rigid_body;
 mod simulation;
 mod thrusters;
 mod trim;
+mod unit_checks;
 
 /// The native module.
 #[pymodule]

@@ -14,7 +14,8 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 
-use crate::convert::{IntoPy, array, marine_err, shape_text, to_py1, to_py2};
+use crate::convert::{IntoPy, RealArg, array, marine_err, shape_text, to_py1, to_py2};
+use crate::unit_checks::{self, Shaft};
 
 /// A core model erased with run-time sizes, shared between the `Model` and its runs.
 pub type Core = Arc<dyn DynModel + Send + Sync>;
@@ -40,6 +41,7 @@ pub struct Model {
     kwargs: Option<Py<PyDict>>,
     ctor: Option<&'static str>,
     vessel: Option<SharedVessel>,
+    shafts: Vec<Shaft>,
 }
 
 /// The name of a role in `Model.roles` and `Model.state_roles` / `input_roles` (`None` for
@@ -74,7 +76,9 @@ fn role_name(role: Role) -> Option<&'static str> {
 impl Model {
     /// A model named `class` with the forms `forms` (the first is the default), its `repr`
     /// text and the arguments `type(self)(*args, **kwargs)` (or `type(self).<ctor>(*args)`)
-    /// that rebuild it; `vessel` is the 6-DOF vessel of the forms, if the model is one.
+    /// that rebuild it; `vessel` is the 6-DOF vessel of the forms, if the model is one;
+    /// `shafts` its shaft-speed inputs for the unit check (limits `<= 0` or NaN are dropped).
+    #[allow(clippy::too_many_arguments)]
     pub fn new(
         class: &'static str,
         forms: Vec<Form>,
@@ -83,6 +87,7 @@ impl Model {
         kwargs: Option<Bound<'_, PyDict>>,
         ctor: Option<&'static str>,
         vessel: Option<SharedVessel>,
+        shafts: Vec<Shaft>,
     ) -> Self {
         debug_assert!(!forms.is_empty());
         Self {
@@ -93,7 +98,13 @@ impl Model {
             kwargs: kwargs.map(Bound::unbind),
             ctor,
             vessel,
+            shafts: unit_checks::valid(shafts),
         }
+    }
+
+    /// The shaft-speed inputs `(index, limit in rad/s)` the unit check watches.
+    pub fn shafts(&self) -> &[Shaft] {
+        &self.shafts
     }
 
     /// The form of a state `x`, picked by its length, and `x`, `u` as checked, finite slices.
@@ -183,6 +194,31 @@ impl Model {
         self.forms[0].model.signature()
     }
 
+    fn derivative_impl<'py>(
+        &self,
+        py: Python<'py>,
+        x: &Bound<'py, PyAny>,
+        u: &Bound<'py, PyAny>,
+        t: RealArg,
+        check_units: bool,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let t = t.get_any("t")?;
+        let (form, xd, ud) = self.checked(x, u, t)?;
+        if check_units {
+            unit_checks::check(py, &self.shafts, &ud, ud.len(), 1)?;
+        }
+        let m = &form.model;
+        let mut xdot = vec![0.0; m.n_x()];
+        m.derivative_into(t, &xd, &ud, None, &mut xdot).py()?;
+        if let Some(i) = xdot.iter().position(|z| !z.is_finite()) {
+            return Err(marine_err(format!(
+                "the derivative is not finite at index {i} for these finite x and u (a value far \
+                 outside the model's range overflows)"
+            )));
+        }
+        Ok(PyArray1::from_vec(py, xdot))
+    }
+
     fn shapes(&self) -> String {
         let shapes: Vec<String> = self
             .forms
@@ -196,26 +232,30 @@ impl Model {
 #[pymethods]
 impl Model {
     /// `x_dot = f(t, x, u)`: the form is picked by `len(x)` (Euler angles, a quaternion, or the
-    /// maneuvering form); `t` in s.
-    #[pyo3(signature = (x, u, t = 0.0))]
+    /// maneuvering form); `t` in s. A shaft command above `unit_checks.SHAFT_FACTOR` times its
+    /// limit is reported as the `Simulator` does (`MarineWarning` by default).
+    #[pyo3(signature = (x, u, t = RealArg::val(0.0)), text_signature = "($self, x, u, t=0.0)")]
     fn derivative<'py>(
         &self,
         py: Python<'py>,
         x: &Bound<'py, PyAny>,
         u: &Bound<'py, PyAny>,
-        t: f64,
+        t: RealArg,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let (form, xd, ud) = self.checked(x, u, t)?;
-        let m = &form.model;
-        let mut xdot = vec![0.0; m.n_x()];
-        m.derivative_into(t, &xd, &ud, None, &mut xdot).py()?;
-        if let Some(i) = xdot.iter().position(|z| !z.is_finite()) {
-            return Err(marine_err(format!(
-                "the derivative is not finite at index {i} for these finite x and u (a value far \
-                 outside the model's range overflows)"
-            )));
-        }
-        Ok(PyArray1::from_vec(py, xdot))
+        self.derivative_impl(py, x, u, t, true)
+    }
+
+    /// `derivative` without the unit check of shaft commands, for the `mss` layer (which takes
+    /// MSS's units, rpm where MSS takes rpm, and converts them itself).
+    #[pyo3(signature = (x, u, t = RealArg::val(0.0)), text_signature = "($self, x, u, t=0.0)")]
+    fn _derivative_unchecked<'py>(
+        &self,
+        py: Python<'py>,
+        x: &Bound<'py, PyAny>,
+        u: &Bound<'py, PyAny>,
+        t: RealArg,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        self.derivative_impl(py, x, u, t, false)
     }
 
     /// The terms of `M nu_dot + C + D + g = tau + tau_c` of a 6-DOF model at `(t, x, u)`, in
@@ -410,6 +450,13 @@ impl Model {
         Ok(d)
     }
 
+    /// The shaft-speed inputs `(index, limit in rad/s)` whose commands the rpm-for-rad/s unit
+    /// check watches (empty for a model without shaft-speed commands).
+    #[getter]
+    fn shaft_inputs(&self) -> Vec<Shaft> {
+        self.shafts.clone()
+    }
+
     /// The model's name in the core registry's family (`"remus100"`, `"norrbin"`, …).
     #[getter]
     fn model_name(&self) -> &'static str {
@@ -450,7 +497,12 @@ pub const STUB: &str = r#"
     """
 
     def derivative(self, x: ArrayLike, u: ArrayLike, t: float = 0.0) -> _F:
-        """``x_dot = f(t, x, u)``; the attitude form is picked by ``len(x)``; every value finite."""
+        """``x_dot = f(t, x, u)``; the attitude form is picked by ``len(x)``; every value finite.
+
+        A shaft command above ``unit_checks.SHAFT_FACTOR`` times its limit is reported
+        (:class:`MarineWarning` by default, see :mod:`marine_dynamics.unit_checks`)."""
+    def _derivative_unchecked(self, x: ArrayLike, u: ArrayLike, t: float = 0.0) -> _F:
+        """``derivative`` without the shaft-command unit check (the ``mss`` layer's units)."""
     def vessel_terms(self, x: ArrayLike, u: ArrayLike, t: float = 0.0) -> dict[str, _F]:
         """``M``, ``M^-1`` and the force terms (``coriolis``, ``damping``, ``restoring``,
         ``actuator``, ``current_inertia``, ``net = M nu_dot``) of a 6-DOF model at ``(t, x, u)``."""
@@ -501,6 +553,9 @@ pub const STUB: &str = r#"
     @property
     def roles(self) -> dict[str, dict[str, int]]:
         """``{"states": {role: index}, "inputs": {role: index}}`` (first index of each role)."""
+    @property
+    def shaft_inputs(self) -> list[tuple[int, float]]:
+        """``(index, limit in rad/s)`` of each shaft-speed input the rpm-for-rad/s check watches."""
     @property
     def model_name(self) -> str:
         """The model's family name in the core registry (``"remus100"``, ``"norrbin"``, ...)."""

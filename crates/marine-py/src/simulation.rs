@@ -8,9 +8,10 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use rayon::prelude::*;
 
-use crate::convert::{IntoPy, Real, array, core_err, marine_err, scalar, shape_text, zeros};
+use crate::convert::{IntoPy, RealArg, array, core_err, marine_err, shape_text, zeros};
 use crate::model::Core;
-use crate::models::{extract, rhs};
+use crate::models::{base, rhs};
+use crate::unit_checks::{self, Shaft};
 
 /// A fixed-step simulator of any model class of `marine_dynamics` (see `crate::models`).
 #[pyclass(module = "marine_dynamics._native", name = "Simulator", frozen)]
@@ -21,7 +22,13 @@ pub struct Simulator {
     dt: f64,
     method: FixedStep,
     attitude: String,
+    /// The model's shaft-speed inputs (the rpm-for-rad/s check of every input read).
+    shafts: Vec<Shaft>,
 }
+
+/// The stack level of a unit-check warning from a method: the caller of the Python `Simulator`
+/// method that wraps it.
+const STACKLEVEL: u32 = 2;
 
 fn check_shape(name: &str, shape: &[usize], expected: &[usize]) -> PyResult<()> {
     if shape != expected {
@@ -64,6 +71,16 @@ impl Simulator {
         self.model.n_x()
     }
 
+    /// The one pass over the inputs `data` (rows of `n_u`): finite (else `MarineError` naming
+    /// `name`), and a shaft command beyond the unit-check factor reported.
+    fn check_inputs(&self, py: Python<'_>, name: &str, data: &[f64], n_u: usize) -> PyResult<()> {
+        let scan = unit_checks::scan(&self.shafts, data, n_u);
+        if !scan.finite {
+            finite(name, data)?;
+        }
+        unit_checks::report(py, scan.excess, STACKLEVEL)
+    }
+
     fn check_x0(&self, x0: &[f64]) -> PyResult<()> {
         finite("x0", x0)?;
         if let Some(i) = self.model.quaternion_index() {
@@ -84,9 +101,16 @@ impl Simulator {
 impl Simulator {
     #[new]
     #[pyo3(signature = (craft, dt, method = "rk4", attitude = "euler"))]
-    fn new(craft: Bound<'_, PyAny>, dt: Real, method: &str, attitude: &str) -> PyResult<Self> {
-        let dt = dt.0;
-        let (model, repr) = extract(&craft, attitude)?;
+    fn new(craft: Bound<'_, PyAny>, dt: RealArg, method: &str, attitude: &str) -> PyResult<Self> {
+        let dt = dt.get_any("dt")?;
+        let (model, repr, shafts) = {
+            let m = base(&craft)?.get();
+            (
+                m.form(attitude)?,
+                m.repr_text().to_string(),
+                m.shafts().to_vec(),
+            )
+        };
         if !(dt.is_finite() && dt > 0.0) {
             return Err(marine_err(format!("dt must be finite and > 0, got {dt}")));
         }
@@ -98,6 +122,7 @@ impl Simulator {
             dt,
             method,
             attitude: attitude.to_string(),
+            shafts,
         })
     }
 
@@ -156,22 +181,22 @@ impl Simulator {
     }
 
     /// One step from `x` with `u` held for `dt`.
-    #[pyo3(signature = (x, u, t = Real(0.0)), text_signature = "($self, x, u, t=0.0)")]
+    #[pyo3(signature = (x, u, t = RealArg::val(0.0)), text_signature = "($self, x, u, t=0.0)")]
     fn step<'py>(
         &self,
         py: Python<'py>,
         x: &Bound<'py, PyAny>,
         u: &Bound<'py, PyAny>,
-        t: Real,
+        t: RealArg,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let t = scalar(t.0, "t")?;
+        let t = t.get("t")?;
         let nx = self.n_x_();
         let (xs, xd) = array(x, "x")?;
         check_shape("x", &xs, &[nx])?;
         let (us, ud) = array(u, "u")?;
         check_shape("u", &us, &[self.n_u_()])?;
         self.check_x0(&xd)?;
-        finite("u", &ud)?;
+        self.check_inputs(py, "u", &ud, ud.len())?;
         let mut out = vec![0.0; 2 * nx];
         self.run_one(t, &xd, &ud, &mut out).map_err(core_err)?;
         Ok(PyArray1::from_slice(py, &out[nx..]))
@@ -181,18 +206,18 @@ impl Simulator {
     fn rhs<'py>(
         &self,
         py: Python<'py>,
-        t: Real,
+        t: RealArg,
         x: &Bound<'py, PyAny>,
         u: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let t = scalar(t.0, "t")?;
+        let t = t.get("t")?;
         let nx = self.n_x_();
         let (xs, xd) = array(x, "x")?;
         check_shape("x", &xs, &[nx])?;
         let (us, ud) = array(u, "u")?;
         check_shape("u", &us, &[self.n_u_()])?;
         finite("x", &xd)?;
-        finite("u", &ud)?;
+        self.check_inputs(py, "u", &ud, ud.len())?;
         let dx = rhs(&self.model, t, &xd, &ud).py()?;
         if let Some(i) = dx.iter().position(|v| !v.is_finite()) {
             return Err(marine_err(format!(
@@ -205,15 +230,15 @@ impl Simulator {
     }
 
     /// Simulates `N = len(inputs)` steps; returns the `(N + 1, n_x)` states.
-    #[pyo3(signature = (x0, inputs, t0 = Real(0.0)), text_signature = "($self, x0, inputs, t0=0.0)")]
+    #[pyo3(signature = (x0, inputs, t0 = RealArg::val(0.0)), text_signature = "($self, x0, inputs, t0=0.0)")]
     fn simulate<'py>(
         &self,
         py: Python<'py>,
         x0: &Bound<'py, PyAny>,
         inputs: &Bound<'py, PyAny>,
-        t0: Real,
+        t0: RealArg,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let t0 = scalar(t0.0, "t0")?;
+        let t0 = t0.get("t0")?;
         let nx = self.n_x_();
         let (xs, xd) = array(x0, "x0")?;
         check_shape("x0", &xs, &[nx])?;
@@ -226,7 +251,7 @@ impl Simulator {
             )));
         }
         self.check_x0(&xd)?;
-        finite("inputs", &ud)?;
+        self.check_inputs(py, "inputs", &ud, nu)?;
         let n = us[0];
         let mut out = zeros("the trajectory", (n + 1).checked_mul(nx))?;
         py.detach(|| self.run_one(t0, &xd, &ud, &mut out))
@@ -238,15 +263,15 @@ impl Simulator {
 
     /// Simulates a batch in parallel: `x0` of shape `(B, n_x)`, `inputs` of shape
     /// `(B, N, n_u)` or `(N, n_u)` (shared); returns `(B, N + 1, n_x)`.
-    #[pyo3(signature = (x0, inputs, t0 = Real(0.0)), text_signature = "($self, x0, inputs, t0=0.0)")]
+    #[pyo3(signature = (x0, inputs, t0 = RealArg::val(0.0)), text_signature = "($self, x0, inputs, t0=0.0)")]
     fn simulate_batch<'py>(
         &self,
         py: Python<'py>,
         x0: &Bound<'py, PyAny>,
         inputs: &Bound<'py, PyAny>,
-        t0: Real,
+        t0: RealArg,
     ) -> PyResult<Bound<'py, PyArray3<f64>>> {
-        let t0 = scalar(t0.0, "t0")?;
+        let t0 = t0.get("t0")?;
         let nx = self.n_x_();
         let (xs, xd) = array(x0, "x0")?;
         if xs.len() != 2 || xs[1] != nx {
@@ -272,7 +297,7 @@ impl Simulator {
             self.check_x0(&xd[i * nx..(i + 1) * nx])
                 .map_err(|e| marine_err(format!("batch member {i}: {e}")))?;
         }
-        finite("inputs", &ud)?;
+        self.check_inputs(py, "inputs", &ud, nu)?;
         let per = (n + 1) * nx;
         let mut out = zeros(
             "the batch trajectories",

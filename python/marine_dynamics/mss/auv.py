@@ -114,7 +114,7 @@ def remus100(
     model = _remus100_model(float(Vc), float(betaVc), float(w_c))
     ours = np.concatenate([xs[6:], xs[:6]])
     u = np.array([us[0], us[1], us[2] * _RPM_TO_RAD_S])
-    f = model.derivative(ours, u)
+    f = model._derivative_unchecked(ours, u)
     n_eta = xs.size - 6
     return np.concatenate([f[n_eta:], f[:n_eta]]), model.speed(ours), model.mass_matrix()
 
@@ -184,7 +184,7 @@ def npsauv(
     ours[16] *= _RPM_TO_RAD_S
     u = us.copy()
     u[4] *= _RPM_TO_RAD_S
-    f = model.derivative(ours, u)
+    f = model._derivative_unchecked(ours, u)
     xdot = np.concatenate([f[6:12], f[:6], f[12:]])
     xdot[16] /= _RPM_TO_RAD_S
     return xdot, model.speed(ours), model.mass_matrix(), model.pitch_yaw_input_matrix()
@@ -222,7 +222,7 @@ def DSRV(x: ArrayLike, u: ArrayLike | float) -> tuple[FloatArray, float]:
         raise MarineError(f"u must be a scalar or have shape (1,), got {us.shape}")
     ours = np.array([xs[2], xs[3], xs[4], xs[0], xs[1]])
     model = _native.Dsrv()
-    f = model.derivative(ours, us)
+    f = model._derivative_unchecked(ours, us)
     return np.array([f[3], f[4], f[0], f[1], f[2]]), model.speed(ours)
 
 

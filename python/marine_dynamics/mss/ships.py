@@ -106,7 +106,7 @@ def osv(
     ours = np.concatenate([xs[6:], xs[:6]])
     u = us.copy()
     u[:4] *= _RPM_TO_RAD_S
-    f = model.derivative(ours, u)
+    f = model._derivative_unchecked(ours, u)
     return np.concatenate([f[6:], f[:6]]), model.speed(ours), model.mass_matrix()
 
 
@@ -169,7 +169,7 @@ def mariner(x: ArrayLike, ui: ArrayLike, U0: float = 7.7175) -> tuple[FloatArray
         raise MarineError(f"U0 must be finite, got {U0}")
     model = _mariner_model(float(U0))
     ours = np.array([xs[3], xs[4], xs[5], U0 + xs[0], xs[1], xs[2], -xs[6]])
-    f = model.derivative(ours, d_c)
+    f = model._derivative_unchecked(ours, d_c)
     return np.array([f[3], f[4], f[5], f[0], f[1], f[2], -f[6]]), model.speed(ours)
 
 
@@ -208,7 +208,7 @@ def container(x: ArrayLike, ui: ArrayLike) -> tuple[FloatArray, float]:
     ours = np.array(
         [xs[3], xs[4], xs[7], xs[5], xs[0], xs[1], xs[6], xs[2], xs[8], xs[9] * _RPM_TO_RAD_S]
     )
-    f = model.derivative(ours, [us[0], us[1] * _RPM_TO_RAD_S])
+    f = model._derivative_unchecked(ours, [us[0], us[1] * _RPM_TO_RAD_S])
     back = [f[4], f[5], f[7], f[0], f[1], f[3], f[6], f[2], f[8], f[9] / _RPM_TO_RAD_S]
     return np.array(back), model.speed(ours)
 
@@ -250,7 +250,7 @@ def Lcontainer(x: ArrayLike, ui: ArrayLike, U0: float = 7.0) -> tuple[FloatArray
         raise MarineError(f"U0 must be finite, got {U0}")
     model = _lcontainer_model(float(U0))
     ours = np.array([xs[3], xs[4], xs[7], xs[5], U0, xs[1], xs[6], xs[2], xs[8]])
-    f = model.derivative(ours, d_c)
+    f = model._derivative_unchecked(ours, d_c)
     back = [f[4], f[5], f[7], f[0], f[1], f[3], f[6], f[2], f[8]]
     return np.array(back), model.speed(xs[1])
 
@@ -294,7 +294,7 @@ def tanker(x: ArrayLike, ui: ArrayLike) -> tuple[FloatArray, float]:
     us = _ship_input(ui, 3, "[delta_c, n_c_rpm, h]")
     model = _tanker_model(float(us[2]))
     ours = np.array([xs[3], xs[4], xs[5], xs[0], xs[1], xs[2], xs[6], xs[7] * _RPM_TO_RAD_S])
-    f = model.derivative(ours, [us[0], us[1] * _RPM_TO_RAD_S])
+    f = model._derivative_unchecked(ours, [us[0], us[1] * _RPM_TO_RAD_S])
     back = [f[3], f[4], f[5], f[0], f[1], f[2], f[6], f[7] / _RPM_TO_RAD_S]
     return np.array(back), model.speed(ours)
 
@@ -338,7 +338,7 @@ def navalvessel(x: ArrayLike, tau: ArrayLike) -> tuple[FloatArray, float]:
     ts = _ship_input(tau, 4, "[Xe, Ye, Ke, Ne]")
     model = _navalvessel_model()
     ours = np.array([0.0, 0.0, xs[4], xs[5], xs[0], xs[1], xs[2], xs[3]])
-    f = model.derivative(ours, ts)
+    f = model._derivative_unchecked(ours, ts)
     return np.array([f[4], f[5], f[6], f[7], f[2], f[3]]), model.speed(ours)
 
 
@@ -457,7 +457,7 @@ def supply(
     m = _native.Supply()
     xs = np.zeros(6) if x is None else x
     ts = np.zeros(3) if tau is None else tau
-    return m.derivative(xs, ts), m.speed(xs), m.mass_matrix(), m.damping_matrix()
+    return m._derivative_unchecked(xs, ts), m.speed(xs), m.mass_matrix(), m.damping_matrix()
 
 
 def clarke83(

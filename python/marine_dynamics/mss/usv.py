@@ -99,7 +99,7 @@ def otter(
         current_direction=float(beta_c),
     )
     ours = np.concatenate([xs[6:], xs[:6], ns])
-    f = model.derivative(ours, ns)
+    f = model._derivative_unchecked(ours, ns)
     n_min, n_max = model.propeller_limits
     return (
         np.concatenate([f[6:12], f[:6]]),

@@ -54,6 +54,11 @@ pub trait Row {
     ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, PyDict>>)>;
     /// The constructor `__reduce__` calls, if not the class itself (`"from_json"`).
     const CTOR: Option<&'static str> = None;
+    /// The shaft-speed inputs `(index, limit in rad/s)` that the rpm-for-rad/s check of
+    /// `marine_dynamics.unit_checks` watches (see [`crate::unit_checks`]); none by default.
+    fn shaft_inputs(&self) -> Vec<crate::unit_checks::Shaft> {
+        Vec::new()
+    }
 }
 
 /// One attitude form of a core model, erased (exact Jacobians: every model is `Linearize`).
@@ -107,6 +112,7 @@ macro_rules! model_table {
                         kwargs,
                         <Self as Row>::CTOR,
                         model_table!(@vessel self.model, $($vessel)?),
+                        Row::shaft_inputs(&self),
                     );
                     Ok(pyo3::PyClassInitializer::from(base).add_subclass(self))
                 }
