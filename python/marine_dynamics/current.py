@@ -4,13 +4,15 @@ For a current constant and irrotational in ``{n}`` with velocity ``v_c_ned`` (m/
 and damping act on the relative velocity ``nu_r = nu - nu_c`` with ``nu_c = [R^T v_c_ned; 0]``
 and ``nu_c_dot = [-S(w) R^T v_c_ned; 0]``. ``R`` is the rotation from ``{b}`` to ``{n}`` (from
 Euler angles or a quaternion alike).
+
+Every result is checked in the native binding: finite arguments whose result overflows raise
+:class:`~marine_dynamics.MarineError` naming the function and its inputs.
 """
 
 from __future__ import annotations
 
 from . import _native
 from . import unit_checks as _unit_checks
-from ._checks import check_results
 from ._types import ArrayLike, FloatArray
 
 __all__ = [
@@ -136,6 +138,3 @@ def persistent_regressor_ned(R: ArrayLike) -> FloatArray:  # noqa: N803
     ndarray, shape (6, 9)
     """
     return _native.current_persistent_regressor_ned(R)
-
-
-check_results(globals())

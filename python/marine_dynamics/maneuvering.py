@@ -178,13 +178,14 @@ def _trial_state(model: Any, x0: ArrayLike) -> ArrayLike:
 
 def _common(
     model: Any, layout: ArrayLike | None, length: float | None, starboard: bool
-) -> tuple[tuple[Any, ...], float]:
+) -> tuple[tuple[Any, ...], Any]:
     lay = layout_of(model, layout)
     if length is None:
         length = getattr(model, "length", None)
         if length is None:
             raise MarineError("length must be given for a model without a length attribute")
-    return (*lay, bool(starboard)), float(length)
+    # The native trial checks length (a bool, a huge integer: an error naming it).
+    return (*lay, bool(starboard)), length
 
 
 def _result(

@@ -379,3 +379,137 @@ def test_long_ballast_simulation_answers_ctrl_c() -> None:
     word, waited, full = r.stdout.split()
     assert word == "interrupted"
     assert float(waited) < max(2.0, 0.5 * float(full)), r.stdout
+
+
+# -- scalars of the Simulator and the trials (issue 14 item 5 leftovers) ----------------------
+
+
+def _message_names(exc: pytest.ExceptionInfo[BaseException], name: str) -> None:
+    # The message itself names the argument (not only a "while processing" note).
+    assert str(exc.value).startswith(f"{name} "), str(exc.value)
+
+
+def test_simulator_scalars_name_the_argument_in_the_message() -> None:
+    m = md.models.remus100()
+    sim = md.Simulator(m, 0.1)
+    x, u = np.zeros(12), np.zeros(3)
+    calls = [
+        (lambda v: md.Simulator(m, v), "dt"),
+        (lambda v: sim.step(x, u, v), "t"),
+        (lambda v: sim.rhs(v, x, u), "t"),
+        (lambda v: sim.simulate(x, np.zeros((2, 3)), v), "t0"),
+        (lambda v: sim.simulate_batch(np.zeros((2, 12)), np.zeros((2, 3)), v), "t0"),
+        (lambda v: m.derivative(x, u, v), "t"),
+    ]
+    for call, name in calls:
+        with pytest.raises(MarineError, match="float64 range") as e:
+            call(HUGE)
+        _message_names(e, name)
+        with pytest.raises(TypeError, match="bool") as t:
+            call(True)
+        _message_names(t, name)
+        with pytest.raises(MarineError, match="finite") as e:
+            call(math.nan)
+        _message_names(e, name)
+
+
+def _ship() -> tuple[Any, np.ndarray]:
+    x0 = np.zeros(10)
+    x0[4], x0[9] = 7.0, 10.0
+    return md.models.container(), x0
+
+
+@pytest.mark.parametrize(
+    ("trial", "name"),
+    [
+        ("turning_circle", "rudder"),
+        ("turning_circle", "t_execute"),
+        ("turning_circle", "t_final"),
+        ("turning_circle", "dt"),
+        ("turning_circle", "length"),
+        ("zigzag", "heading"),
+        ("pullout", "t_release"),
+        ("spiral", "t_hold"),
+        ("reverse_spiral", "kp"),
+        ("reverse_spiral", "rudder_limit"),
+        ("stopping", "stop_speed"),
+    ],
+)
+def test_trial_scalars_name_the_argument_in_the_message(trial: str, name: str) -> None:
+    ship, x0 = _ship()
+    extra: dict[str, Any] = {
+        "turning_circle": {"t_final": 3.0, "dt": 0.5},
+        "zigzag": {"t_final": 3.0, "dt": 0.5},
+        "pullout": {"t_final": 3.0, "dt": 0.5},
+        "spiral": {"rudders": [0.1], "t_hold": 2.0, "dt": 0.5},
+        "reverse_spiral": {"yaw_rates": [0.01], "kp": 1.0, "ki": 0.1, "t_hold": 2.0, "dt": 0.5},
+        "stopping": {"astern": [0.0, -10.0], "t_final": 3.0, "dt": 0.5},
+    }[trial]
+    f = getattr(md.maneuvering, trial)
+    with pytest.raises(MarineError, match="float64 range") as e:
+        f(ship, x0, **{**extra, name: HUGE})
+    _message_names(e, name)
+    with pytest.raises(TypeError, match="bool") as t:
+        f(ship, x0, **{**extra, name: True})
+    _message_names(t, name)
+
+
+def test_imo_scalars_name_the_argument_in_the_message() -> None:
+    from marine_dynamics import maneuvering
+
+    with pytest.raises(MarineError, match="float64 range") as e:
+        maneuvering.imo_check(HUGE, 5.0)
+    _message_names(e, "length")
+    with pytest.raises(MarineError, match="float64 range") as e:
+        maneuvering.imo_check(100.0, 5.0, advance=-HUGE)
+    _message_names(e, "advance")
+    with pytest.raises(TypeError, match="bool") as t:
+        maneuvering.imo_check(100.0, 5.0, stopping_lengths=True)
+    _message_names(t, "stopping_lengths")
+    with pytest.raises(MarineError, match="float64 range") as e:
+        maneuvering.zigzag10_limits(HUGE)
+    _message_names(e, "l_over_v")
+    assert maneuvering.imo_check(100.0, 5.0, advance=300.0).passes
+
+
+def test_trial_layout_entries_name_the_argument() -> None:
+    ship, x0 = _ship()
+    layout = [3, 4, 5, 0, 1, 2, 0]
+    layout[2] = HUGE
+    with pytest.raises(MarineError, match="layout psi") as e:
+        md.maneuvering.turning_circle(ship, x0, t_final=3.0, dt=0.5, layout=layout)
+    _message_names(e, "layout psi")
+
+
+@pytest.mark.parametrize(
+    ("call", "name"),
+    [
+        (lambda: geodetic.llh_to_ecef(HUGE, 0.0, 0.0), "longitude"),
+        (lambda: geodetic.llh_to_ecef(0.0, [0.1, -HUGE], 0.0), "latitude"),
+        (lambda: geodetic.ecef_to_llh(7e6, 0.0, np.array([HUGE], dtype=object)), "z"),
+        (lambda: geodetic.llh_to_flat(0.0, 0.0, 0.0, 0.0, HUGE, 0.0), "mu0"),
+        (lambda: geodetic.flat_to_llh(0.0, 0.0, 0.0, 0.0, 0.0, -HUGE), "h_ref"),
+        (lambda: geodetic.rotation_ned_to_ecef(HUGE, 0.0), "longitude"),
+        (lambda: geodetic.rotation_ned_to_ecef(0.0, 10**5000), "latitude"),
+    ],
+    ids=["llh_to_ecef", "array", "object-array", "llh_to_flat", "flat_to_llh", "rll", "rll-5000"],
+)
+def test_geodetic_huge_integers_name_the_argument(call: Callable[[], Any], name: str) -> None:
+    with pytest.raises(MarineError, match="float64 range") as e:
+        call()
+    _message_names(e, name)
+
+
+def test_current_results_are_checked_in_the_binding() -> None:
+    ones = np.ones((3, 3))
+    big = [1e308, 1e308, 0.0]
+    with pytest.raises(MarineError, match=r"current_velocity_body.*not finite.*R and v_c_ned"):
+        md._native.current_velocity_body(ones, big)
+    with pytest.raises(MarineError, match=r"current_relative_velocity.*not finite.*nu, R"):
+        current.relative_velocity(np.zeros(6), ones, big)
+    with pytest.raises(MarineError, match=r"current_acceleration.*not finite.*nu, R"):
+        current.current_acceleration([0, 0, 0, 1e300, 1e300, 1e300], ones, [1e300, 1e300, 0])
+    with pytest.raises(MarineError, match=r"current_velocity_body.*not finite"):
+        current.current_velocity(ones, big)
+    # Finite results pass unchanged.
+    np.testing.assert_allclose(current.current_velocity(np.eye(3), [1.0, 2.0, 0.0])[:3], [1, 2, 0])

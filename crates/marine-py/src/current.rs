@@ -1,12 +1,16 @@
 //! Bindings of `marine_core::current` (ocean current: relative velocity, current acceleration,
 //! disturbance and persistent regressors) and `marine_core::Current::velocity_ned`.
+//!
+//! Every result is checked at this boundary: finite inputs whose result overflows (a 10³⁰⁸
+//! current speed times a rotation entry above one) raise `MarineError` naming the function and
+//! its inputs.
 
 use marine_core::nalgebra::{Matrix3, Vector3, Vector6};
 use marine_core::{Current, Environment, current};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 
-use crate::convert::{IntoPy, RealArg, matrix, to_py1, to_py2, vector};
+use crate::convert::{IntoPy, RealArg, matrix, to_py1_finite, to_py2_finite, vector};
 
 fn args(
     nu: &Bound<'_, PyAny>,
@@ -44,7 +48,12 @@ pub fn current_velocity_ned<'py>(
         ..Environment::<f64>::default()
     };
     env.validate().py()?;
-    Ok(to_py1(py, &env.current.velocity_ned()))
+    to_py1_finite(
+        py,
+        &env.current.velocity_ned(),
+        "current_velocity_ned",
+        "speed, direction and vertical",
+    )
 }
 
 /// `ν_c = [Rᵀ v_cⁿ; 0₃]`.
@@ -55,7 +64,12 @@ pub fn current_velocity_body<'py>(
     v_c_ned: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let (r, v) = (matrix::<3, 3>(r, "R")?, vector::<3>(v_c_ned, "v_c_ned")?);
-    Ok(to_py1(py, &current::current_velocity(&r, &v)))
+    to_py1_finite(
+        py,
+        &current::current_velocity(&r, &v),
+        "current_velocity_body",
+        "R and v_c_ned",
+    )
 }
 
 #[pyfunction]
@@ -66,7 +80,12 @@ pub fn current_relative_velocity<'py>(
     v_c_ned: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let (nu, r, v) = args(nu, r, v_c_ned)?;
-    Ok(to_py1(py, &current::relative_velocity(&nu, &r, &v)))
+    to_py1_finite(
+        py,
+        &current::relative_velocity(&nu, &r, &v),
+        "current_relative_velocity",
+        "nu, R and v_c_ned",
+    )
 }
 
 #[pyfunction]
@@ -77,7 +96,12 @@ pub fn current_acceleration<'py>(
     v_c_ned: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let (nu, r, v) = args(nu, r, v_c_ned)?;
-    Ok(to_py1(py, &current::current_acceleration(&nu, &r, &v)))
+    to_py1_finite(
+        py,
+        &current::current_acceleration(&nu, &r, &v),
+        "current_acceleration",
+        "nu, R and v_c_ned",
+    )
 }
 
 #[pyfunction]
@@ -85,10 +109,12 @@ pub fn current_disturbance_regressor<'py>(
     py: Python<'py>,
     r: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    Ok(to_py2(
+    to_py2_finite(
         py,
         &current::disturbance_regressor(&matrix::<3, 3>(r, "R")?),
-    ))
+        "current_disturbance_regressor",
+        "R",
+    )
 }
 
 #[pyfunction]
@@ -96,10 +122,12 @@ pub fn current_persistent_regressor_body<'py>(
     py: Python<'py>,
     r: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    Ok(to_py2(
+    to_py2_finite(
         py,
         &current::persistent_regressor_body(&matrix::<3, 3>(r, "R")?),
-    ))
+        "current_persistent_regressor_body",
+        "R",
+    )
 }
 
 #[pyfunction]
@@ -107,10 +135,12 @@ pub fn current_persistent_regressor_ned<'py>(
     py: Python<'py>,
     r: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    Ok(to_py2(
+    to_py2_finite(
         py,
         &current::persistent_regressor_ned(&matrix::<3, 3>(r, "R")?),
-    ))
+        "current_persistent_regressor_ned",
+        "R",
+    )
 }
 
 /// Registers the functions of this file.

@@ -50,9 +50,10 @@ pub fn geodetic_rotation_ned_to_ecef<'py>(
     l: RealArg,
     mu: RealArg,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let l = l.get("l")?;
-    let mu = mu.get("mu")?;
-    let r = geodetic::rotation_ned_to_ecef(scalar(l, "l")?, scalar(mu, "mu")?);
+    // Named as the Python `rotation_ned_to_ecef(longitude, latitude)`, which passes them on.
+    let l = l.get("longitude")?;
+    let mu = mu.get("latitude")?;
+    let r = geodetic::rotation_ned_to_ecef(l, mu);
     Ok(to_py2(py, &r))
 }
 

@@ -16,7 +16,7 @@ use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::convert::{Count, IntoPy, Real, array, check_size, marine_err, shape_text};
+use crate::convert::{CountArg, IntoPy, RealArg, array, check_size, marine_err, shape_text};
 use crate::model::Core;
 use crate::models::{extract, rhs};
 
@@ -122,14 +122,13 @@ fn padded<const N: usize>(
 fn setup(
     model: &Bound<'_, PyAny>,
     x0: &Bound<'_, PyAny>,
-    layout: Layout,
-    length: Real,
-    dt: Real,
+    layout: Layout<'_>,
+    length: f64,
+    dt: f64,
     method: &str,
     base_input: Option<&Bound<'_, PyAny>>,
     duration: f64,
 ) -> PyResult<Setup> {
-    let (length, dt) = (length.0, dt.0);
     // A heading model (Norrbin) runs in its maneuvering form [x, y, psi, u, v, r, delta].
     let (m, _) = extract(model, "maneuvering").or_else(|_| extract(model, "euler"))?;
     let (nx, nu) = (m.n_x(), m.n_u());
@@ -145,7 +144,15 @@ fn setup(
         None => SVector::zeros(),
     };
     let (x, y, psi, u, v, r, rudder, stbd) = layout;
-    let (x, y, psi, u, v, r, rudder) = (x.0, y.0, psi.0, u.0, v.0, r.0, rudder.0);
+    let (x, y, psi, u, v, r, rudder) = (
+        x.get("layout x", usize::MAX)?,
+        y.get("layout y", usize::MAX)?,
+        psi.get("layout psi", usize::MAX)?,
+        u.get("layout u", usize::MAX)?,
+        v.get("layout v", usize::MAX)?,
+        r.get("layout r", usize::MAX)?,
+        rudder.get("layout rudder", usize::MAX)?,
+    );
     for (name, i, n) in [
         ("layout x", x, nx),
         ("layout y", y, nx),
@@ -236,8 +243,17 @@ fn recorder(nx: usize, nu: usize, dt: f64, duration: f64) -> PyResult<Rec> {
 }
 
 /// `(x, y, psi, u, v, r, rudder, positive_rudder_to_starboard)`: indices as counts (a negative
-/// or huge index is a `MarineError`, not an `OverflowError`).
-type Layout = (Count, Count, Count, Count, Count, Count, Count, bool);
+/// or huge index is a `MarineError` naming the entry, not an `OverflowError`).
+type Layout<'py> = (
+    CountArg<'py>,
+    CountArg<'py>,
+    CountArg<'py>,
+    CountArg<'py>,
+    CountArg<'py>,
+    CountArg<'py>,
+    CountArg<'py>,
+    bool,
+);
 
 /// Turning circle; returns `(metrics, t, x, u)`.
 #[pyfunction]
@@ -247,15 +263,20 @@ fn trial_turning_circle<'py>(
     py: Python<'py>,
     model: &Bound<'py, PyAny>,
     x0: &Bound<'py, PyAny>,
-    layout: Layout,
-    length: Real,
-    dt: Real,
+    layout: Layout<'py>,
+    length: RealArg,
+    dt: RealArg,
     method: &str,
     base_input: Option<&Bound<'py, PyAny>>,
-    rudder: f64,
-    t_execute: f64,
-    t_final: f64,
+    rudder: RealArg,
+    t_execute: RealArg,
+    t_final: RealArg,
 ) -> PyResult<(Bound<'py, PyDict>, Series<'py>)> {
+    let length = length.get_any("length")?;
+    let dt = dt.get_any("dt")?;
+    let rudder = rudder.get_any("rudder")?;
+    let t_execute = t_execute.get_any("t_execute")?;
+    let t_final = t_final.get_any("t_final")?;
     let mut s = setup(model, x0, layout, length, dt, method, base_input, t_final)?;
     let res = py.detach(|| {
         man::turning_circle(
@@ -299,16 +320,22 @@ fn trial_zigzag<'py>(
     py: Python<'py>,
     model: &Bound<'py, PyAny>,
     x0: &Bound<'py, PyAny>,
-    layout: Layout,
-    length: Real,
-    dt: Real,
+    layout: Layout<'py>,
+    length: RealArg,
+    dt: RealArg,
     method: &str,
     base_input: Option<&Bound<'py, PyAny>>,
-    rudder: f64,
-    heading: f64,
-    t_execute: f64,
-    t_final: f64,
+    rudder: RealArg,
+    heading: RealArg,
+    t_execute: RealArg,
+    t_final: RealArg,
 ) -> PyResult<(Bound<'py, PyDict>, Series<'py>)> {
+    let length = length.get_any("length")?;
+    let dt = dt.get_any("dt")?;
+    let rudder = rudder.get_any("rudder")?;
+    let heading = heading.get_any("heading")?;
+    let t_execute = t_execute.get_any("t_execute")?;
+    let t_final = t_final.get_any("t_final")?;
     let mut s = setup(model, x0, layout, length, dt, method, base_input, t_final)?;
     let res = py.detach(|| {
         man::zigzag(
@@ -349,15 +376,20 @@ fn trial_pullout<'py>(
     py: Python<'py>,
     model: &Bound<'py, PyAny>,
     x0: &Bound<'py, PyAny>,
-    layout: Layout,
-    length: Real,
-    dt: Real,
+    layout: Layout<'py>,
+    length: RealArg,
+    dt: RealArg,
     method: &str,
     base_input: Option<&Bound<'py, PyAny>>,
-    rudder: f64,
-    t_release: f64,
-    t_final: f64,
+    rudder: RealArg,
+    t_release: RealArg,
+    t_final: RealArg,
 ) -> PyResult<(Bound<'py, PyDict>, Series<'py>)> {
+    let length = length.get_any("length")?;
+    let dt = dt.get_any("dt")?;
+    let rudder = rudder.get_any("rudder")?;
+    let t_release = t_release.get_any("t_release")?;
+    let t_final = t_final.get_any("t_final")?;
     let mut s = setup(model, x0, layout, length, dt, method, base_input, t_final)?;
     let res = py.detach(|| {
         man::pullout(
@@ -397,15 +429,19 @@ fn trial_spiral<'py>(
     py: Python<'py>,
     model: &Bound<'py, PyAny>,
     x0: &Bound<'py, PyAny>,
-    layout: Layout,
-    length: Real,
-    dt: Real,
+    layout: Layout<'py>,
+    length: RealArg,
+    dt: RealArg,
     method: &str,
     base_input: Option<&Bound<'py, PyAny>>,
     rudders: &Bound<'py, PyAny>,
-    t_hold: f64,
-    t_average: f64,
+    t_hold: RealArg,
+    t_average: RealArg,
 ) -> PyResult<(Bound<'py, PyArray1<f64>>, Series<'py>)> {
+    let length = length.get_any("length")?;
+    let dt = dt.get_any("dt")?;
+    let t_hold = t_hold.get_any("t_hold")?;
+    let t_average = t_average.get_any("t_average")?;
     let d = floats(rudders, "rudders")?;
     let duration = d.len() as f64 * t_hold;
     let mut s = setup(model, x0, layout, length, dt, method, base_input, duration)?;
@@ -441,18 +477,25 @@ fn trial_reverse_spiral<'py>(
     py: Python<'py>,
     model: &Bound<'py, PyAny>,
     x0: &Bound<'py, PyAny>,
-    layout: Layout,
-    length: Real,
-    dt: Real,
+    layout: Layout<'py>,
+    length: RealArg,
+    dt: RealArg,
     method: &str,
     base_input: Option<&Bound<'py, PyAny>>,
     yaw_rates: &Bound<'py, PyAny>,
-    kp: f64,
-    ki: f64,
-    rudder_limit: f64,
-    t_hold: f64,
-    t_average: f64,
+    kp: RealArg,
+    ki: RealArg,
+    rudder_limit: RealArg,
+    t_hold: RealArg,
+    t_average: RealArg,
 ) -> PyResult<ReverseSpiralOut<'py>> {
+    let length = length.get_any("length")?;
+    let dt = dt.get_any("dt")?;
+    let kp = kp.get_any("kp")?;
+    let ki = ki.get_any("ki")?;
+    let rudder_limit = rudder_limit.get_any("rudder_limit")?;
+    let t_hold = t_hold.get_any("t_hold")?;
+    let t_average = t_average.get_any("t_average")?;
     let rd = floats(yaw_rates, "yaw_rates")?;
     let duration = rd.len() as f64 * t_hold;
     let mut s = setup(model, x0, layout, length, dt, method, base_input, duration)?;
@@ -492,16 +535,21 @@ fn trial_stopping<'py>(
     py: Python<'py>,
     model: &Bound<'py, PyAny>,
     x0: &Bound<'py, PyAny>,
-    layout: Layout,
-    length: Real,
-    dt: Real,
+    layout: Layout<'py>,
+    length: RealArg,
+    dt: RealArg,
     method: &str,
     base_input: Option<&Bound<'py, PyAny>>,
     astern: &Bound<'py, PyAny>,
-    t_execute: f64,
-    t_final: f64,
-    stop_speed: f64,
+    t_execute: RealArg,
+    t_final: RealArg,
+    stop_speed: RealArg,
 ) -> PyResult<(Bound<'py, PyDict>, Series<'py>)> {
+    let length = length.get_any("length")?;
+    let dt = dt.get_any("dt")?;
+    let t_execute = t_execute.get_any("t_execute")?;
+    let t_final = t_final.get_any("t_final")?;
+    let stop_speed = stop_speed.get_any("stop_speed")?;
     let mut s = setup(model, x0, layout, length, dt, method, base_input, t_final)?;
     let a = padded::<MAX_NU>(astern, "astern", s.rec.nu)?;
     let res = py.detach(|| {
@@ -532,22 +580,46 @@ fn trial_stopping<'py>(
 #[pyo3(signature = (
     length, speed, advance = None, tactical_diameter = None, initial_turning_distance = None,
     zigzag10_first = None, zigzag10_second = None, zigzag20_first = None,
-    stopping_track_reach = None, stopping_lengths = 15.0
-))]
+    stopping_track_reach = None, stopping_lengths = RealArg::val(15.0)
+),
+    text_signature = "(length, speed, advance=None, tactical_diameter=None, initial_turning_distance=None, zigzag10_first=None, zigzag10_second=None, zigzag20_first=None, stopping_track_reach=None, stopping_lengths=15.0)"
+)]
 #[allow(clippy::too_many_arguments)]
 fn imo_check<'py>(
     py: Python<'py>,
-    length: f64,
-    speed: f64,
-    advance: Option<f64>,
-    tactical_diameter: Option<f64>,
-    initial_turning_distance: Option<f64>,
-    zigzag10_first: Option<f64>,
-    zigzag10_second: Option<f64>,
-    zigzag20_first: Option<f64>,
-    stopping_track_reach: Option<f64>,
-    stopping_lengths: f64,
+    length: RealArg,
+    speed: RealArg,
+    advance: Option<RealArg>,
+    tactical_diameter: Option<RealArg>,
+    initial_turning_distance: Option<RealArg>,
+    zigzag10_first: Option<RealArg>,
+    zigzag10_second: Option<RealArg>,
+    zigzag20_first: Option<RealArg>,
+    stopping_track_reach: Option<RealArg>,
+    stopping_lengths: RealArg,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let length = length.get_any("length")?;
+    let speed = speed.get_any("speed")?;
+    let advance = advance.map(|a| a.get_any("advance")).transpose()?;
+    let tactical_diameter = tactical_diameter
+        .map(|a| a.get_any("tactical_diameter"))
+        .transpose()?;
+    let initial_turning_distance = initial_turning_distance
+        .map(|a| a.get_any("initial_turning_distance"))
+        .transpose()?;
+    let zigzag10_first = zigzag10_first
+        .map(|a| a.get_any("zigzag10_first"))
+        .transpose()?;
+    let zigzag10_second = zigzag10_second
+        .map(|a| a.get_any("zigzag10_second"))
+        .transpose()?;
+    let zigzag20_first = zigzag20_first
+        .map(|a| a.get_any("zigzag20_first"))
+        .transpose()?;
+    let stopping_track_reach = stopping_track_reach
+        .map(|a| a.get_any("stopping_track_reach"))
+        .transpose()?;
+    let stopping_lengths = stopping_lengths.get_any("stopping_lengths")?;
     let input = ImoInput {
         length,
         speed,
@@ -572,7 +644,8 @@ fn imo_check<'py>(
 
 /// The 10°/10° zig-zag overshoot limits `(first, second)` (rad) for `L/V` (s).
 #[pyfunction]
-fn imo_zigzag10_limits(l_over_v: f64) -> PyResult<(f64, f64)> {
+fn imo_zigzag10_limits(l_over_v: RealArg) -> PyResult<(f64, f64)> {
+    let l_over_v = l_over_v.get_any("l_over_v")?;
     if !l_over_v.is_finite() || l_over_v <= 0.0 {
         return Err(marine_err(format!(
             "l_over_v must be finite and > 0, got {l_over_v}"

@@ -38,12 +38,35 @@ SEMI_MINOR_AXIS = SEMI_MAJOR_AXIS * (1.0 - FLATTENING)
 """WGS-84 semi-minor axis ``b = a (1 - f)`` (m)."""
 
 
+def _int_text(i: int) -> str:
+    try:
+        t = str(i)
+    except ValueError:  # more digits than sys.get_int_max_str_digits()
+        return f"with {i.bit_length()} bits"
+    return t if len(t) <= 40 else f"{t[:12]}...{t[-4:]} ({len(t)} digits)"
+
+
+def _check_object(name: str, a: Any, v: np.ndarray) -> None:
+    """An object array from Python integers beyond the float64 range (``10**400``) raises
+    :class:`MarineError` naming the argument and the integer (not "dtype object")."""
+    for item in v.flat if v.ndim else (a,):
+        if isinstance(item, int) and not isinstance(item, bool):
+            try:
+                float(item)
+            except OverflowError:
+                raise MarineError(
+                    f"{name} must be within the float64 range, got the integer {_int_text(item)}"
+                ) from None
+
+
 def _broadcast3(
     fn: Callable[..., tuple[float, float, float]], names: tuple[str, ...], *args: ArrayLike
 ) -> tuple[Any, Any, Any]:
     arrays = []
     for name, a in zip(names, args):
         v = np.asarray(a)
+        if v.dtype.kind == "O":
+            _check_object(name, a, v)
         if v.dtype.kind not in "iuf":  # bools are not numbers
             raise MarineError(f"{name} must be a real number or array, got dtype {v.dtype}")
         arrays.append(v.astype(np.float64))
