@@ -346,8 +346,8 @@ def test_unit_checks_let_huge_integers_reach_the_argument_checks() -> None:
 
 def test_long_ballast_simulation_answers_ctrl_c() -> None:
     # 10^7 steps with 8 tanks and 6 pumps take seconds; Ctrl-C (here interrupt_main, 0.3 s in)
-    # must stop the call within a fraction of that, not when the loop ends. A fresh interpreter
-    # ends the abandoned worker thread with it.
+    # must stop the call within a fraction of that, not when the loop ends, and stop the
+    # worker thread's loop as well (it polls a flag the interrupt sets).
     code = """
         import _thread, signal, sys, threading, time
         import numpy as np
@@ -369,16 +369,35 @@ def test_long_ballast_simulation_answers_ctrl_c() -> None:
         try:
             ballast.simulate(*args, steps=10**7, dt=0.01)
         except KeyboardInterrupt:
-            print("interrupted", time.perf_counter() - t, per_step * 10**7)
+            waited = time.perf_counter() - t
+            # The worker thread must have stopped too (Linux names it in /proc; -1: no /proc).
+            import glob, os
+            def workers():
+                names = glob.glob(f"/proc/{os.getpid()}/task/*/comm")
+                if not names:
+                    return -1
+                alive = 0
+                for name in names:
+                    try:
+                        with open(name) as f:
+                            alive += f.read().strip() == "ballast_simulat"
+                    except OSError:
+                        pass  # a thread that just ended
+                return alive
+            deadline = time.perf_counter() + 1.0
+            while workers() > 0 and time.perf_counter() < deadline:
+                time.sleep(0.01)
+            print("interrupted", waited, per_step * 10**7, workers())
             sys.stdout.flush()
     """
     r = subprocess.run(
         [sys.executable, "-c", textwrap.dedent(code)], capture_output=True, text=True, timeout=300
     )
     assert r.returncode == 0, r.stderr
-    word, waited, full = r.stdout.split()
+    word, waited, full, workers = r.stdout.split()
     assert word == "interrupted"
     assert float(waited) < max(2.0, 0.5 * float(full)), r.stdout
+    assert int(workers) <= 0, f"the abandoned worker thread still runs: {r.stdout}"
 
 
 # -- scalars of the Simulator and the trials (issue 14 item 5 leftovers) ----------------------

@@ -11,6 +11,8 @@ use marine_core::nalgebra::{DMatrix, Matrix3, SMatrix, SVector, Vector3};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use crate::convert::{CountArg, IntoPy, RealArg, array, marine_err, matrix, shape_text, vector};
 use crate::hydrostatics::environment;
@@ -175,11 +177,17 @@ const MAX_STEPS: usize = 10_000_000;
 /// longer runs go to a worker thread (see [`interruptible`]).
 const SIGNAL_STEPS: usize = 100_000;
 
+/// How long an interrupted call waits for its worker to stop (it polls `stop` every
+/// [`marine_core::ballast::STOP_POLL_STEPS`] steps, a few milliseconds).
+const STOP_WAIT: std::time::Duration = std::time::Duration::from_secs(2);
+
 /// Runs `run` on a worker thread while this thread waits with the GIL released, checking for
-/// signals every 50 ms: Ctrl-C raises `KeyboardInterrupt` at once (the abandoned worker ends
-/// by itself within the step cap, its result dropped).
+/// signals every 50 ms. Ctrl-C sets `stop`, which the worker's loop polls
+/// ([`BallastController::simulate_with`]), waits (at most [`STOP_WAIT`]) for the worker to end,
+/// and raises `KeyboardInterrupt`: no abandoned loop keeps a core busy.
 fn interruptible<T: Send + 'static>(
     py: Python<'_>,
+    stop: Arc<AtomicBool>,
     run: impl FnOnce() -> PyResult<T> + Send + 'static,
 ) -> PyResult<T> {
     let (tx, rx) = std::sync::mpsc::channel();
@@ -199,7 +207,14 @@ fn interruptible<T: Send + 'static>(
         rx = back;
         match got {
             Ok(r) => return r,
-            Err(std::sync::mpsc::RecvTimeoutError::Timeout) => py.check_signals()?,
+            Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {
+                if let Err(e) = py.check_signals() {
+                    stop.store(true, Ordering::Relaxed);
+                    // The worker's result (the stopped run) is dropped.
+                    py.detach(move || drop(rx.recv_timeout(STOP_WAIT)));
+                    return Err(e);
+                }
+            }
             Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => {
                 return Err(marine_err("ballast_simulate: the simulation thread failed"));
             }
@@ -209,7 +224,7 @@ fn interruptible<T: Send + 'static>(
 
 type SimOut = (Vec<f64>, Vec<f64>, [f64; 3], [f64; 3], &'static str);
 
-fn simulate_nm<const N: usize, const M: usize>(a: &SimArgs) -> PyResult<SimOut> {
+fn simulate_nm<const N: usize, const M: usize>(a: &SimArgs, stop: &AtomicBool) -> PyResult<SimOut> {
     let sys =
         BallastSystem::new(tanks::<N>(&a.positions, &a.areas, &a.max_volumes)?, &a.env).py()?;
     let mut pumps = [Pump::new(1.0, 1.0, 1.0).py()?; M];
@@ -229,7 +244,9 @@ fn simulate_nm<const N: usize, const M: usize>(a: &SimArgs) -> PyResult<SimOut> 
         integral: Vector3::zeros(),
     };
     let r = c
-        .simulate(&state, &a.eta_d, &a.w_r, a.dt, a.steps, a.tol)
+        .simulate_with(&state, &a.eta_d, &a.w_r, a.dt, a.steps, a.tol, |_| {
+            stop.load(Ordering::Relaxed)
+        })
         .py()?;
     let status = match r.status {
         BallastStatus::Converged => "converged",
@@ -248,14 +265,14 @@ fn simulate_nm<const N: usize, const M: usize>(a: &SimArgs) -> PyResult<SimOut> 
 }
 
 macro_rules! by_pumps {
-    ($n:literal, $m:expr, $a:expr) => {
+    ($n:literal, $m:expr, $a:expr, $stop:expr) => {
         match $m {
-            1 => simulate_nm::<$n, 1>($a),
-            2 => simulate_nm::<$n, 2>($a),
-            3 => simulate_nm::<$n, 3>($a),
-            4 => simulate_nm::<$n, 4>($a),
-            5 => simulate_nm::<$n, 5>($a),
-            6 => simulate_nm::<$n, 6>($a),
+            1 => simulate_nm::<$n, 1>($a, $stop),
+            2 => simulate_nm::<$n, 2>($a, $stop),
+            3 => simulate_nm::<$n, 3>($a, $stop),
+            4 => simulate_nm::<$n, 4>($a, $stop),
+            5 => simulate_nm::<$n, 5>($a, $stop),
+            6 => simulate_nm::<$n, 6>($a, $stop),
             m => Err(marine_err(format!(
                 "the number of pumps must be 1 to 6, got {m}"
             ))),
@@ -349,19 +366,21 @@ pub fn ballast_simulate<'py>(
             "the number of tanks must be 2 to 8, got {n}"
         )));
     }
+    let stop = Arc::new(AtomicBool::new(false));
+    let flag = stop.clone();
     let run = move || match n {
-        2 => by_pumps!(2, m, &args),
-        3 => by_pumps!(3, m, &args),
-        4 => by_pumps!(4, m, &args),
-        5 => by_pumps!(5, m, &args),
-        6 => by_pumps!(6, m, &args),
-        7 => by_pumps!(7, m, &args),
-        _ => by_pumps!(8, m, &args),
+        2 => by_pumps!(2, m, &args, &flag),
+        3 => by_pumps!(3, m, &args, &flag),
+        4 => by_pumps!(4, m, &args, &flag),
+        5 => by_pumps!(5, m, &args, &flag),
+        6 => by_pumps!(6, m, &args, &flag),
+        7 => by_pumps!(7, m, &args, &flag),
+        _ => by_pumps!(8, m, &args, &flag),
     };
     let r = if steps <= SIGNAL_STEPS {
         py.detach(run)?
     } else {
-        interruptible(py, run)?
+        interruptible(py, stop, run)?
     };
     let d = PyDict::new(py);
     d.set_item("volumes", PyArray1::from_vec(py, r.0))?;

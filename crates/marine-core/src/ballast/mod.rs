@@ -261,6 +261,10 @@ impl<T: Real> Pump<T> {
     }
 }
 
+/// How often [`BallastController::simulate_with`] asks whether to stop: before every step whose
+/// index is a multiple of this (a few milliseconds of an 8-tank, 6-pump loop).
+pub const STOP_POLL_STEPS: usize = 4096;
+
 /// The state of a ballast control loop: tank volumes (m³), pump flows (m³/s) and the PID
 /// integrator `∫ e dt` (N·s, N·m·s).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -466,6 +470,52 @@ impl<T: Real, const N: usize, const M: usize> BallastController<T, N, M> {
         steps: usize,
         tol: T,
     ) -> Result<BallastRun<T, N, M>> {
+        self.simulate_with(state, eta_d, w_r, dt, steps, tol, |_| false)
+    }
+
+    /// [`simulate`](Self::simulate) that a caller can stop: `should_stop(k)` is asked before
+    /// step `k` for every `k` that is a multiple of [`STOP_POLL_STEPS`] (`k = 0` included), and
+    /// the run ends there when it returns `true` (a user's interrupt, a deadline).
+    ///
+    /// # Example
+    /// ```
+    /// use marine_core::ballast::*;
+    /// use marine_core::{Environment, Error};
+    /// use nalgebra::{Matrix3, SMatrix, Vector3};
+    /// let tanks = [
+    ///     BallastTank::new(Vector3::new(-5.0, 0.0, 1.0), 2.0, 10.0).unwrap(),
+    ///     BallastTank::new(Vector3::new(5.0, 0.0, 1.0), 2.0, 10.0).unwrap(),
+    /// ];
+    /// let sys = BallastSystem::new(tanks, &Environment::default()).unwrap();
+    /// let pumps = [Pump::new(1.0, 1.0, 1.0).unwrap()];
+    /// let l = SMatrix::<f64, 2, 1>::new(1.0, -1.0);
+    /// let c = BallastController::new(sys, pumps, l, Matrix3::identity(), [Vector3::zeros(); 3])
+    ///     .unwrap();
+    /// let s = BallastState {
+    ///     volumes: [5.0, 5.0].into(),
+    ///     flows: [0.0].into(),
+    ///     integral: Vector3::zeros(),
+    /// };
+    /// let z = Vector3::zeros();
+    /// // Stopped at the second poll, before step STOP_POLL_STEPS.
+    /// let e = c.simulate_with(&s, &z, &z, 1.0, 10 * STOP_POLL_STEPS, 1e-6, |k| k > 0);
+    /// assert!(matches!(e, Err(Error::StepFailed { step, .. }) if step == STOP_POLL_STEPS));
+    /// ```
+    ///
+    /// # Errors
+    /// As [`simulate`](Self::simulate), and [`Error::StepFailed`] (with the step reached and its
+    /// time) when `should_stop` stops the run.
+    #[allow(clippy::too_many_arguments)]
+    pub fn simulate_with(
+        &self,
+        state: &BallastState<T, N, M>,
+        eta_d: &Vector3<T>,
+        w_r: &Vector3<T>,
+        dt: T,
+        steps: usize,
+        tol: T,
+        mut should_stop: impl FnMut(usize) -> bool,
+    ) -> Result<BallastRun<T, N, M>> {
         for (name, v) in [("dt", dt), ("tol", tol)] {
             if !(v.is_finite() && v > T::zero()) {
                 return Err(Error::OutOfRange {
@@ -486,7 +536,14 @@ impl<T: Real, const N: usize, const M: usize> BallastController<T, N, M> {
             flows: a.flows + b.flows * h,
             integral: a.integral + b.integral * h,
         };
-        for _ in 0..steps {
+        for k in 0..steps {
+            if k % STOP_POLL_STEPS == 0 && should_stop(k) {
+                return Err(Error::StepFailed {
+                    step: k,
+                    t: to_f64(dt) * k as f64,
+                    reason: "stopped by the caller (an interrupt)",
+                });
+            }
             let k1 = self.derivative(&s, eta_d, w_r);
             let k2 = self.derivative(&add(&s, &k1, dt * half), eta_d, w_r);
             let k3 = self.derivative(&add(&s, &k2, dt * half), eta_d, w_r);

@@ -204,3 +204,45 @@ fn a_tank_running_empty_is_reported() {
     );
     assert!(run.trim[1] > 0.0 && run.trim[1] < 20f64.to_radians()); // heeled, not enough
 }
+
+#[test]
+fn a_run_can_be_stopped_between_steps() {
+    let c = controller(1.0);
+    let state = BallastState {
+        volumes: SVector::from_element(1500.0),
+        flows: SVector::zeros(),
+        integral: Vector3::zeros(),
+    };
+    let eta_d = Vector3::new(0.0, 0.5f64.to_radians(), 0.0);
+    let w = Vector3::zeros();
+    let steps = 3 * STOP_POLL_STEPS;
+    // Never stopped: the same run as `simulate`, polled at 0, P, 2P.
+    let mut polls = Vec::new();
+    let run = c
+        .simulate_with(&state, &eta_d, &w, 0.5, steps, 1e-6, |k| {
+            polls.push(k);
+            false
+        })
+        .unwrap();
+    assert_eq!(polls, [0, STOP_POLL_STEPS, 2 * STOP_POLL_STEPS]);
+    assert_eq!(
+        run,
+        c.simulate(&state, &eta_d, &w, 0.5, steps, 1e-6).unwrap()
+    );
+    // Stopped at the third poll: the step and its time are reported.
+    let mut n = 0;
+    let e = c
+        .simulate_with(&state, &eta_d, &w, 0.5, steps, 1e-6, |_| {
+            n += 1;
+            n == 3
+        })
+        .unwrap_err();
+    assert_eq!(
+        e,
+        Error::StepFailed {
+            step: 2 * STOP_POLL_STEPS,
+            t: 0.5 * (2 * STOP_POLL_STEPS) as f64,
+            reason: "stopped by the caller (an interrupt)",
+        }
+    );
+}
