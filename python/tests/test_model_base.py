@@ -293,3 +293,20 @@ def test_the_committed_stub_is_the_generated_one() -> None:
         check=False,
     )
     assert done.returncode == 0, done.stdout + done.stderr
+
+
+def test_input_bounds_are_the_instance_limits() -> None:
+    """A torpedo with other fin limits and an Otter under another gravity report their own
+    limits (the core's per-instance ``input_limits``), not the library defaults."""
+    default = models.Torpedo()
+    custom = models.Torpedo(fin_limit=0.1)
+    assert default.input_bounds[0] == pytest.approx((-math.radians(15), math.radians(15)))
+    assert custom.input_bounds[:4] == [(-0.1, 0.1)] * 4
+    assert custom.input_bounds[4] == default.input_bounds[4]
+    earth, mars = models.Otter(), models.Otter(gravity=3.71)
+    (lo_e, hi_e), (lo_m, hi_m) = earth.input_bounds[0], mars.input_bounds[1]
+    # n_max = sqrt(24.4 g / 2 k+) scales with sqrt(g).
+    assert hi_m / hi_e == pytest.approx(math.sqrt(3.71 / 9.81), rel=1e-3)
+    assert lo_m > lo_e
+    # The unit check watches the instance's limit too.
+    assert dict(mars.shaft_inputs)[1] == pytest.approx(max(-lo_m, hi_m))

@@ -378,13 +378,17 @@ impl Model {
             .collect()
     }
 
-    /// `(min, max)` of each input (its units; `-inf`/`inf` where none).
+    /// `(min, max)` of each input (its units; `-inf`/`inf` where none): the limits this
+    /// instance saturates to (a torpedo's own fins, an Otter under its gravity).
     #[getter]
     fn input_bounds(&self) -> Vec<(f64, f64)> {
-        self.signature()
-            .inputs
-            .iter()
-            .map(|s| (s.min, s.max))
+        let model = &self.forms[0].model;
+        (0..model.n_u())
+            .map(|i| {
+                model
+                    .input_limits(i)
+                    .unwrap_or((f64::NEG_INFINITY, f64::INFINITY))
+            })
             .collect()
     }
 

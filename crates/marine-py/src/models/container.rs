@@ -123,10 +123,6 @@ impl LinearContainer {
 }
 
 impl crate::models::Row for Container {
-    fn shaft_inputs(&self) -> Vec<crate::unit_checks::Shaft> {
-        vec![(1, self.model.max_shaft_speed())]
-    }
-
     fn repr_string(&self) -> String {
         format!("Container(gravity={})", self.model.environment().gravity)
     }

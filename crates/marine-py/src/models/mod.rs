@@ -54,11 +54,27 @@ pub trait Row {
     ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, PyDict>>)>;
     /// The constructor `__reduce__` calls, if not the class itself (`"from_json"`).
     const CTOR: Option<&'static str> = None;
-    /// The shaft-speed inputs `(index, limit in rad/s)` that the rpm-for-rad/s check of
-    /// `marine_dynamics.unit_checks` watches (see [`crate::unit_checks`]); none by default.
-    fn shaft_inputs(&self) -> Vec<crate::unit_checks::Shaft> {
-        Vec::new()
-    }
+}
+
+/// The shaft-speed inputs `(index, limit in rad/s)` that the rpm-for-rad/s check of
+/// `marine_dynamics.unit_checks` watches (see [`crate::unit_checks`]): every input whose role is
+/// a shaft or whose unit is rad/s (a tunnel thruster), at `max(|min|, |max|)` of the instance's
+/// limits (`DynModel::input_limits`; an input without a finite limit is not watched).
+fn shaft_inputs(model: &dyn marine_core::model::DynModel) -> Vec<crate::unit_checks::Shaft> {
+    model
+        .signature()
+        .inputs
+        .iter()
+        .enumerate()
+        .filter(|(_, spec)| {
+            spec.quantity.role == marine_core::model::Role::Shaft || spec.quantity.unit == "rad/s"
+        })
+        .filter_map(|(i, _)| {
+            let (lo, hi) = model.input_limits(i)?;
+            let limit = lo.abs().max(hi.abs());
+            limit.is_finite().then_some((i, limit))
+        })
+        .collect()
 }
 
 /// One attitude form of a core model, erased (exact Jacobians: every model is `Linearize`).
@@ -103,6 +119,7 @@ macro_rules! model_table {
                 /// A Python error converting the constructor arguments.
                 pub(crate) fn init(self, py: Python<'_>) -> PyResult<pyo3::PyClassInitializer<Self>> {
                     let forms = vec![$(form::<_, $nx, $nu>(stringify!($form), self.model.clone())),+];
+                    let shafts = shaft_inputs(&*forms[0].model);
                     let (args, kwargs) = Row::args(&self, py)?;
                     let base = Model::new(
                         stringify!($class),
@@ -112,7 +129,7 @@ macro_rules! model_table {
                         kwargs,
                         <Self as Row>::CTOR,
                         model_table!(@vessel self.model, $($vessel)?),
-                        Row::shaft_inputs(&self),
+                        shafts,
                     );
                     Ok(pyo3::PyClassInitializer::from(base).add_subclass(self))
                 }

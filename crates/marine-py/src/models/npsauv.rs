@@ -125,10 +125,6 @@ impl NpsAuv {
 }
 
 impl crate::models::Row for NpsAuv {
-    fn shaft_inputs(&self) -> Vec<crate::unit_checks::Shaft> {
-        vec![(4, self.model.actuator_limits()[4])]
-    }
-
     fn repr_string(&self) -> String {
         let e = self.env();
         format!(

@@ -149,12 +149,6 @@ impl Otter {
 }
 
 impl crate::models::Row for Otter {
-    fn shaft_inputs(&self) -> Vec<crate::unit_checks::Shaft> {
-        let (n_min, n_max) = self.model.propeller_limits();
-        let lim = n_min.abs().max(n_max.abs());
-        vec![(0, lim), (1, lim)]
-    }
-
     fn repr_string(&self) -> String {
         let e = self.env();
         let (mp, rp) = self.model.payload();

@@ -148,10 +148,6 @@ impl Remus100 {
 }
 
 impl crate::models::Row for Remus100 {
-    fn shaft_inputs(&self) -> Vec<crate::unit_checks::Shaft> {
-        vec![(2, self.model.input_limits().1)]
-    }
-
     fn repr_string(&self) -> String {
         Remus100::repr_string(self)
     }

@@ -173,15 +173,6 @@ impl crate::models::Row for Supply {
 }
 
 impl crate::models::Row for SupplyPropelled {
-    fn shaft_inputs(&self) -> Vec<crate::unit_checks::Shaft> {
-        self.model
-            .shaft_limits()
-            .iter()
-            .enumerate()
-            .map(|(i, n)| (i, n.abs()))
-            .collect()
-    }
-
     fn repr_string(&self) -> String {
         let c = self.model.vessel().environment().current;
         format!(

@@ -78,10 +78,6 @@ impl Tanker {
 }
 
 impl crate::models::Row for Tanker {
-    fn shaft_inputs(&self) -> Vec<crate::unit_checks::Shaft> {
-        vec![(1, self.model.max_shaft_speed())]
-    }
-
     fn repr_string(&self) -> String {
         format!(
             "Tanker(water_depth={})",

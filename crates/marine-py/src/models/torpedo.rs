@@ -183,10 +183,6 @@ impl Torpedo {
 }
 
 impl crate::models::Row for Torpedo {
-    fn shaft_inputs(&self) -> Vec<crate::unit_checks::Shaft> {
-        vec![(4, self.model.shaft_dynamics().limits().1)]
-    }
-
     fn repr_string(&self) -> String {
         let e = self.env();
         format!(
