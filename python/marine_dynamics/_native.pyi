@@ -541,6 +541,16 @@ class Model:
         """``M``, ``M^-1`` and the force terms (``coriolis``, ``damping``, ``restoring``,
         ``actuator``, ``current_inertia``, ``net = M nu_dot``) of a 6-DOF model at ``(t, x, u)``."""
     @property
+    def water_density(self) -> float:
+        """The water density (kg/m^3) of a 6-DOF vessel's environment (``AttributeError`` for
+        a model without one)."""
+    @property
+    def gravity(self) -> float:
+        """The gravity (m/s^2) of a 6-DOF vessel's environment."""
+    @property
+    def current(self) -> tuple[float, float, float]:
+        """``(speed, direction, vertical)`` of a 6-DOF vessel's current (m/s, rad, m/s)."""
+    @property
     def n_x(self) -> int:
         """The number of states of the default (first) form."""
     @property
@@ -621,14 +631,7 @@ class Remus100(Model):
     def weight(self) -> float:
         """``W = B`` (N)."""
     @property
-    def water_density(self) -> float: ...
-    @property
-    def gravity(self) -> float: ...
-    @property
     def kinematic_viscosity(self) -> float: ...
-    @property
-    def current(self) -> tuple[float, float, float]:
-        """``(speed, direction, vertical)`` (m/s, rad, m/s)."""
 
 # Remus100Prestero: euler (12 states, 3 inputs), quaternion (13 states, 3 inputs)
 @final
@@ -649,10 +652,6 @@ class Remus100Prestero(Model):
     def mass_matrix(self) -> _F: ...
     @property
     def mass_weight_buoyancy(self) -> tuple[float, float, float]: ...
-    @property
-    def gravity(self) -> float: ...
-    @property
-    def current(self) -> tuple[float, float, float]: ...
 
 # NpsAuv: euler (17 states, 5 inputs), quaternion (18 states, 5 inputs)
 @final
@@ -681,13 +680,6 @@ class NpsAuv(Model):
     @property
     def actuator_time_constant(self) -> float:
         """0.1 s."""
-    @property
-    def water_density(self) -> float: ...
-    @property
-    def gravity(self) -> float: ...
-    @property
-    def current(self) -> tuple[float, float, float]:
-        """``(speed, direction, vertical)`` (m/s, rad, m/s)."""
 
 # Torpedo: euler (17 states, 5 inputs), quaternion (18 states, 5 inputs)
 @final
@@ -722,13 +714,6 @@ class Torpedo(Model):
     @property
     def weight(self) -> float:
         """``W = B`` (N)."""
-    @property
-    def water_density(self) -> float: ...
-    @property
-    def gravity(self) -> float: ...
-    @property
-    def current(self) -> tuple[float, float, float]:
-        """``(speed, direction, vertical)`` (m/s, rad, m/s)."""
 
 # Otter: euler (14 states, 2 inputs), quaternion (15 states, 2 inputs)
 @final
@@ -766,13 +751,6 @@ class Otter(Model):
     @property
     def draft(self) -> float:
         """Draft ``T`` (m)."""
-    @property
-    def water_density(self) -> float: ...
-    @property
-    def gravity(self) -> float: ...
-    @property
-    def current(self) -> tuple[float, float, float]:
-        """``(speed, direction, vertical)`` (m/s, rad, m/s)."""
 
 # Osv: euler (12 states, 6 inputs), quaternion (13 states, 6 inputs)
 @final
@@ -822,12 +800,6 @@ class Osv(Model):
     @property
     def thruster_coefficients(self) -> _F:
         """``K_i = T_max,i / n_max,i^2``, shape (4,)."""
-    @property
-    def water_density(self) -> float: ...
-    @property
-    def gravity(self) -> float: ...
-    @property
-    def current(self) -> tuple[float, float, float]: ...
 
 # Semisub: euler (12 states, 6 inputs), quaternion (13 states, 6 inputs)
 @final

@@ -310,3 +310,18 @@ def test_input_bounds_are_the_instance_limits() -> None:
     assert lo_m > lo_e
     # The unit check watches the instance's limit too.
     assert dict(mars.shaft_inputs)[1] == pytest.approx(max(-lo_m, hi_m))
+
+
+def test_environment_getters_live_on_the_base_class() -> None:
+    """Every 6-DOF vessel model reads ``water_density``, ``gravity`` and ``current`` from the
+    base class; a model without a vessel environment has no such attributes."""
+    kw = {"water_density": 1020.0, "gravity": 9.8, "current_speed": 0.3, "current_direction": 0.5}
+    for build in (models.remus100, models.npsauv, models.torpedo, models.otter, models.osv):
+        m = build(**kw)
+        assert (m.water_density, m.gravity) == (1020.0, 9.8), type(m).__name__
+        assert m.current == (0.3, 0.5, 0.0)
+    assert models.semisub().water_density > 1000.0
+    for m in (models.supply(), models.mariner(), models.dsrv()):
+        assert not hasattr(m, "water_density")
+        with pytest.raises(AttributeError, match="not a 6-DOF vessel"):
+            _ = m.current

@@ -194,6 +194,18 @@ impl Model {
         self.forms[0].model.signature()
     }
 
+    /// The environment of a 6-DOF vessel model; `AttributeError` naming `what` otherwise (a
+    /// ship model without an environment has no such attribute).
+    fn environment(&self, what: &str) -> PyResult<marine_core::Environment<f64>> {
+        match &self.vessel {
+            Some(v) => Ok(*v.environment()),
+            None => Err(pyo3::exceptions::PyAttributeError::new_err(format!(
+                "'{}' has no attribute '{what}' (not a 6-DOF vessel model)",
+                self.class
+            ))),
+        }
+    }
+
     fn derivative_impl<'py>(
         &self,
         py: Python<'py>,
@@ -378,6 +390,25 @@ impl Model {
             .collect()
     }
 
+    /// The water density `ρ` (kg/m³) of a 6-DOF vessel's environment.
+    #[getter]
+    fn water_density(&self) -> PyResult<f64> {
+        Ok(self.environment("water_density")?.water_density)
+    }
+
+    /// The gravity `g` (m/s²) of a 6-DOF vessel's environment.
+    #[getter]
+    fn gravity(&self) -> PyResult<f64> {
+        Ok(self.environment("gravity")?.gravity)
+    }
+
+    /// `(speed, direction, vertical)` of a 6-DOF vessel's current (m/s, rad, m/s).
+    #[getter]
+    fn current(&self) -> PyResult<(f64, f64, f64)> {
+        let c = self.environment("current")?.current;
+        Ok((c.speed, c.direction, c.vertical))
+    }
+
     /// `(min, max)` of each input (its units; `-inf`/`inf` where none): the limits this
     /// instance saturates to (a torpedo's own fins, an Otter under its gravity).
     #[getter]
@@ -510,6 +541,16 @@ pub const STUB: &str = r#"
     def vessel_terms(self, x: ArrayLike, u: ArrayLike, t: float = 0.0) -> dict[str, _F]:
         """``M``, ``M^-1`` and the force terms (``coriolis``, ``damping``, ``restoring``,
         ``actuator``, ``current_inertia``, ``net = M nu_dot``) of a 6-DOF model at ``(t, x, u)``."""
+    @property
+    def water_density(self) -> float:
+        """The water density (kg/m^3) of a 6-DOF vessel's environment (``AttributeError`` for
+        a model without one)."""
+    @property
+    def gravity(self) -> float:
+        """The gravity (m/s^2) of a 6-DOF vessel's environment."""
+    @property
+    def current(self) -> tuple[float, float, float]:
+        """``(speed, direction, vertical)`` of a 6-DOF vessel's current (m/s, rad, m/s)."""
     @property
     def n_x(self) -> int:
         """The number of states of the default (first) form."""

@@ -106,22 +106,6 @@ impl NpsAuv {
     fn actuator_time_constant(&self) -> f64 {
         self.model.actuator_time_constant()
     }
-
-    #[getter]
-    fn water_density(&self) -> f64 {
-        self.env().water_density
-    }
-
-    #[getter]
-    fn gravity(&self) -> f64 {
-        self.env().gravity
-    }
-
-    #[getter]
-    fn current(&self) -> (f64, f64, f64) {
-        let c = &self.env().current;
-        (c.speed, c.direction, c.vertical)
-    }
 }
 
 impl crate::models::Row for NpsAuv {
@@ -180,12 +164,5 @@ impl NpsAuv {
     @property
     def actuator_time_constant(self) -> float:
         """0.1 s."""
-    @property
-    def water_density(self) -> float: ...
-    @property
-    def gravity(self) -> float: ...
-    @property
-    def current(self) -> tuple[float, float, float]:
-        """``(speed, direction, vertical)`` (m/s, rad, m/s)."""
 "#;
 }

@@ -191,22 +191,6 @@ impl Osv {
     fn thruster_coefficients<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         to_py1(py, self.model.thruster_coefficients())
     }
-
-    #[getter]
-    fn water_density(&self) -> f64 {
-        self.env().water_density
-    }
-
-    #[getter]
-    fn gravity(&self) -> f64 {
-        self.env().gravity
-    }
-
-    #[getter]
-    fn current(&self) -> (f64, f64, f64) {
-        let c = &self.env().current;
-        (c.speed, c.direction, c.vertical)
-    }
 }
 
 impl crate::models::Row for Osv {
@@ -316,11 +300,5 @@ impl Osv {
     @property
     def thruster_coefficients(self) -> _F:
         """``K_i = T_max,i / n_max,i^2``, shape (4,)."""
-    @property
-    def water_density(self) -> float: ...
-    @property
-    def gravity(self) -> float: ...
-    @property
-    def current(self) -> tuple[float, float, float]: ...
 "#;
 }

@@ -129,23 +129,6 @@ impl Otter {
     fn draft(&self) -> f64 {
         self.model.draft()
     }
-
-    #[getter]
-    fn water_density(&self) -> f64 {
-        self.env().water_density
-    }
-
-    #[getter]
-    fn gravity(&self) -> f64 {
-        self.env().gravity
-    }
-
-    /// `(speed, direction, vertical)` of the current (m/s, rad, m/s).
-    #[getter]
-    fn current(&self) -> (f64, f64, f64) {
-        let c = &self.env().current;
-        (c.speed, c.direction, c.vertical)
-    }
 }
 
 impl crate::models::Row for Otter {
@@ -226,12 +209,5 @@ impl Otter {
     @property
     def draft(self) -> float:
         """Draft ``T`` (m)."""
-    @property
-    def water_density(self) -> float: ...
-    @property
-    def gravity(self) -> float: ...
-    @property
-    def current(self) -> tuple[float, float, float]:
-        """``(speed, direction, vertical)`` (m/s, rad, m/s)."""
 "#;
 }

@@ -125,25 +125,8 @@ impl Remus100 {
     }
 
     #[getter]
-    fn water_density(&self) -> f64 {
-        self.env().water_density
-    }
-
-    #[getter]
-    fn gravity(&self) -> f64 {
-        self.env().gravity
-    }
-
-    #[getter]
     fn kinematic_viscosity(&self) -> f64 {
         self.env().kinematic_viscosity
-    }
-
-    /// `(speed, direction, vertical)` of the current (m/s, rad, m/s).
-    #[getter]
-    fn current(&self) -> (f64, f64, f64) {
-        let c = &self.env().current;
-        (c.speed, c.direction, c.vertical)
     }
 }
 
@@ -199,13 +182,6 @@ impl Remus100 {
     def weight(self) -> float:
         """``W = B`` (N)."""
     @property
-    def water_density(self) -> float: ...
-    @property
-    def gravity(self) -> float: ...
-    @property
     def kinematic_viscosity(self) -> float: ...
-    @property
-    def current(self) -> tuple[float, float, float]:
-        """``(speed, direction, vertical)`` (m/s, rad, m/s)."""
 "#;
 }

@@ -113,17 +113,6 @@ impl Remus100Prestero {
     fn mass_weight_buoyancy(&self) -> (f64, f64, f64) {
         self.model.mass_weight_buoyancy()
     }
-
-    #[getter]
-    fn gravity(&self) -> f64 {
-        self.env().gravity
-    }
-
-    #[getter]
-    fn current(&self) -> (f64, f64, f64) {
-        let c = &self.env().current;
-        (c.speed, c.direction, c.vertical)
-    }
 }
 
 impl crate::models::Row for Remus100Prestero {
@@ -177,9 +166,5 @@ impl Remus100Prestero {
     def mass_matrix(self) -> _F: ...
     @property
     def mass_weight_buoyancy(self) -> tuple[float, float, float]: ...
-    @property
-    def gravity(self) -> float: ...
-    @property
-    def current(self) -> tuple[float, float, float]: ...
 "#;
 }

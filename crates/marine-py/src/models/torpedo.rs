@@ -163,23 +163,6 @@ impl Torpedo {
     fn weight(&self) -> f64 {
         self.model.weight()
     }
-
-    #[getter]
-    fn water_density(&self) -> f64 {
-        self.env().water_density
-    }
-
-    #[getter]
-    fn gravity(&self) -> f64 {
-        self.env().gravity
-    }
-
-    /// `(speed, direction, vertical)` of the current (m/s, rad, m/s).
-    #[getter]
-    fn current(&self) -> (f64, f64, f64) {
-        let c = &self.env().current;
-        (c.speed, c.direction, c.vertical)
-    }
 }
 
 impl crate::models::Row for Torpedo {
@@ -258,12 +241,5 @@ impl Torpedo {
     @property
     def weight(self) -> float:
         """``W = B`` (N)."""
-    @property
-    def water_density(self) -> float: ...
-    @property
-    def gravity(self) -> float: ...
-    @property
-    def current(self) -> tuple[float, float, float]:
-        """``(speed, direction, vertical)`` (m/s, rad, m/s)."""
 "#;
 }
