@@ -623,6 +623,7 @@ impl<T: Real> Vessel<T> for NpsAuv<T> {
     /// # Errors
     /// [`Error::NonFinite`] (`"nu_dot"`) for a non-finite result, for example at
     /// `u = −10⁻¹⁰` m/s, where the propulsion model is singular.
+    #[inline(always)]
     fn acceleration(&self, body: &Body<'_, T>, _u: &[T], w: &Vector6<T>) -> Result<Vector6<T>> {
         let f = self.terms(body);
         let nu_dot = body.nu_c_dot + self.m_inv * f.net(w);

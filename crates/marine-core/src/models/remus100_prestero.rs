@@ -575,6 +575,7 @@ impl<T: Real> Vessel<T> for Remus100Prestero<T> {
 
     /// `ν̇ = ν̇_c + M⁻¹ (τ + w − C − D − g)`, equal to the default from [`Vessel::forces`] to
     /// rounding without forming `M ν̇_c`.
+    #[inline(always)]
     fn acceleration(&self, body: &Body<'_, T>, u: &[T], w: &Vector6<T>) -> Result<Vector6<T>> {
         let f = self.terms(&body.nu_r(), &body.rotation, u);
         let nu_dot = body.nu_c_dot + self.m_inv * f.net(w);

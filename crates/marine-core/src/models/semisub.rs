@@ -661,6 +661,7 @@ impl<T: Real> Vessel<T> for Semisub<T> {
 
     /// `ν̇ = ν̇_c + M⁻¹ (τ + w) − M⁻¹D ν_r − M⁻¹G η`, equal to the default from
     /// [`Vessel::forces`] to rounding, with the products `M⁻¹D` and `M⁻¹G` formed once.
+    #[inline(always)]
     fn acceleration(&self, body: &Body<'_, T>, u: &[T], w: &Vector6<T>) -> Result<Vector6<T>> {
         let nu_dot = self.linear_acceleration(body, &(Vector6::from_column_slice(u) + w));
         check_finite("nu_dot", nu_dot.iter())?;
