@@ -185,7 +185,7 @@ pub trait Model<T: Real, const NX: usize, const NU: usize> {
 
     /// The limits `(min, max)` this instance saturates input `i` to, in the input's unit
     /// (`(−∞, ∞)` for none); `None` for `i ≥ NU`. The default reads the signature's constant
-    /// [`InputSpec`](signature::InputSpec); a model whose limits are set at construction (a
+    /// [`InputSpec`]; a model whose limits are set at construction (a
     /// torpedo with other fins, an Otter under another gravity) reports its own.
     fn input_limits(&self, i: usize) -> Option<(f64, f64)> {
         self.signature().inputs.get(i).map(|s| (s.min, s.max))
