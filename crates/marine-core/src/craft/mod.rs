@@ -462,7 +462,6 @@ impl<T: Real> Vessel<T> for Craft<T> {
 
     /// `ν̇ = M⁻¹ (τ + w + M_A ν̇_c − C − D − g)` without forming the terms separately when there
     /// is no current (`C(ν) ν` of `M` in one pass).
-    #[inline(always)]
     fn acceleration(&self, body: &Body<'_, T>, u: &[T], w: &Vector6<T>) -> Result<Vector6<T>> {
         let f = Vector6::from_column_slice(u) + w;
         let nu_dot = self.mass_inverse * self.net_force(body, &f);
