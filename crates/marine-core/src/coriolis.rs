@@ -32,9 +32,11 @@ fn momentum<T: Real>(m: &Matrix6<T>, nu: &Vector6<T>) -> (Vector3<T>, Vector3<T>
 
 #[inline]
 fn split<T: Real>(p: Vector6<T>) -> (Vector3<T>, Vector3<T>) {
+    // Built from the entries: `fixed_rows().into_owned()` went through an outlined iterator
+    // and a memory round trip that stalled the loads after it.
     (
-        p.fixed_rows::<3>(0).into_owned(),
-        p.fixed_rows::<3>(3).into_owned(),
+        Vector3::new(p[0], p[1], p[2]),
+        Vector3::new(p[3], p[4], p[5]),
     )
 }
 
@@ -49,10 +51,10 @@ fn assemble<T: Real>(a: &Vector3<T>, b: &Vector3<T>) -> Matrix6<T> {
     c
 }
 
-#[inline]
+#[inline(always)]
 fn kirchhoff_terms<T: Real>(a: &Vector3<T>, b: &Vector3<T>, nu: &Vector6<T>) -> Vector6<T> {
-    let v = nu.fixed_rows::<3>(0).into_owned();
-    let w = nu.fixed_rows::<3>(3).into_owned();
+    let v = Vector3::new(nu[0], nu[1], nu[2]);
+    let w = Vector3::new(nu[3], nu[4], nu[5]);
     let f1 = w.cross(a);
     let f2 = w.cross(b) + v.cross(a);
     Vector6::new(f1.x, f1.y, f1.z, f2.x, f2.y, f2.z)
@@ -66,9 +68,9 @@ pub(crate) fn from_symmetric_mass_matrix<T: Real>(m: &Matrix6<T>, nu: &Vector6<T
 }
 
 /// [`force`] for a matrix the caller knows to be symmetric (no symmetrisation).
-#[inline]
+#[inline(always)]
 pub(crate) fn force_symmetric<T: Real>(m: &Matrix6<T>, nu: &Vector6<T>) -> Vector6<T> {
-    let (a, b) = split(m * nu);
+    let (a, b) = split(crate::math::mul6(m, nu));
     kirchhoff_terms(&a, &b, nu)
 }
 

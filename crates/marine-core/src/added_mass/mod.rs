@@ -366,6 +366,7 @@ impl<T: Real> AddedMass<T> {
 
     /// The full added-mass Coriolis–centripetal force `C_A(ν_r) ν_r` (N, N·m) without forming the
     /// matrix (see [`crate::coriolis::force`]).
+    #[inline(always)]
     pub fn coriolis_force(&self, nu_r: &Vector6<T>) -> Vector6<T> {
         crate::coriolis::force_symmetric(&self.sym, nu_r)
     }

@@ -245,7 +245,7 @@ impl<T: Real> Craft<T> {
     }
 
     /// The damping force `D(ν_r) ν_r` (N, N·m).
-    #[inline]
+    #[inline(always)]
     pub fn damping_force(&self, nu_r: &Vector6<T>) -> Vector6<T> {
         let linear = self.linear_damping.damping(nu_r);
         match &self.nonlinear_damping {
@@ -256,7 +256,7 @@ impl<T: Real> Craft<T> {
     }
 
     /// `g(η)` from the rotation matrix and (for floating or linear restoring) the Euler pose.
-    #[inline]
+    #[inline(always)]
     fn restoring_from(&self, r: &Matrix3<T>, eta_euler: impl Fn() -> Vector6<T>) -> Vector6<T> {
         match &self.restoring {
             Restoring::None => Vector6::zeros(),
@@ -273,18 +273,29 @@ impl<T: Real> Craft<T> {
     }
 
     /// `M ν̇ = τ + w + M_A ν̇_c − C_RB(ν) ν − C_A(ν_r) ν_r − D(ν_r) ν_r − g(η)` for the total
-    /// external force `f = τ + w`.
-    #[inline]
-    fn net_force(&self, body: &Body<'_, T>, f: &Vector6<T>) -> Vector6<T> {
-        let nu = &body.nu;
+    /// external force `f = τ + w`, from the parts of the state: `R`, a lazily built Euler pose,
+    /// `ν`, `ν_c`, `ν̇_c` (the [`Body`] fields, or the same values computed in the form
+    /// derivative). Not inlined on purpose: inlined into the derivative, the compiler kept the
+    /// partial sums in memory and read them back across its own stores (store-forwarding
+    /// stalls, the Euler derivative 13 % slower than before the model layer).
+    #[inline(never)]
+    fn net_force_from(
+        &self,
+        r: &Matrix3<T>,
+        eta_euler: impl Fn() -> Vector6<T>,
+        nu: &Vector6<T>,
+        nu_c: &Vector6<T>,
+        nu_c_dot: &Vector6<T>,
+        f: &Vector6<T>,
+    ) -> Vector6<T> {
         if self.has_current {
             // ν̇_c = [a_c; 0]: M_A ν̇_c needs the first three columns of M_A.
-            let nu_r = body.nu_r();
-            let a_c = body.nu_c_dot.fixed_rows::<3>(0);
+            let nu_r = nu - nu_c;
+            let a_c = nu_c_dot.fixed_rows::<3>(0);
             f - self.rigid_body.coriolis_force(nu)
                 - self.added_mass_coriolis_force(&nu_r)
                 - self.damping_force(&nu_r)
-                - self.restoring_at(body)
+                - self.restoring_from(r, eta_euler)
                 + self.added_mass.mass_matrix().fixed_columns::<3>(0) * a_c
         } else {
             // ν_r = ν: C_RB(ν)ν + C_A(ν)ν = C(ν)ν of M = M_RB + M_A (m2c is linear in M).
@@ -292,8 +303,60 @@ impl<T: Real> Craft<T> {
                 CoriolisOption::Full => crate::coriolis::force_symmetric(&self.mass_symmetric, nu),
                 _ => self.rigid_body.coriolis_force(nu) + self.added_mass_coriolis_force(nu),
             };
-            f - coriolis - self.damping_force(nu) - self.restoring_at(body)
+            f - coriolis - self.damping_force(nu) - self.restoring_from(r, eta_euler)
         }
+    }
+
+    /// `ν̇ = M⁻¹ (f + M_A ν̇_c − C − D − g)` for `f = τ + w` from the parts of the state (see
+    /// [`Craft::net_force_from`]).
+    #[inline(always)]
+    fn nu_dot_from(
+        &self,
+        r: &Matrix3<T>,
+        eta_euler: impl Fn() -> Vector6<T>,
+        nu: &Vector6<T>,
+        nu_c: &Vector6<T>,
+        nu_c_dot: &Vector6<T>,
+        f: &Vector6<T>,
+    ) -> Result<Vector6<T>> {
+        let nu_dot = crate::math::mul6(
+            &self.mass_inverse,
+            &self.net_force_from(r, eta_euler, nu, nu_c, nu_c_dot, f),
+        );
+        check_finite("nu_dot", nu_dot.iter())?;
+        Ok(nu_dot)
+    }
+
+    /// The derivative of the Euler or the quaternion form (`vessel_forms!`'s `derivative`): the
+    /// vessel kinematics of [`crate::model::vessel_derivative`] (the shared `η̇ = J(η) ν` and
+    /// current transformation) with the dynamics evaluated on the state's parts instead of
+    /// through a [`Body`]: the same operations in the same order, so bit for bit the shared
+    /// derivative (tested), without the [`Body`] round trip through memory (the craft's
+    /// dynamics are cheap, so the stalls on reading it back made its derivative 13–35 % slower).
+    #[inline]
+    pub(crate) fn form_derivative<const NX: usize, const NU: usize>(
+        &self,
+        form: crate::model::AttitudeForm,
+        _t: T,
+        x: &SVector<T, NX>,
+        u: &SVector<T, NU>,
+        w: &Vector6<T>,
+    ) -> Result<SVector<T, NX>> {
+        let (x, u) = (x.as_slice(), u.as_slice());
+        check_finite("x", x.iter())?;
+        check_finite("u", u.iter())?;
+        check_finite("w", w.iter())?;
+        let k = form.pose_len();
+        let nu = Vector6::new(x[k], x[k + 1], x[k + 2], x[k + 3], x[k + 4], x[k + 5]);
+        let mut xdot = SVector::<T, NX>::zeros();
+        let (attitude, r) = crate::model::pose_rate_into(form, x, &nu, xdot.as_mut_slice())?;
+        let (nu_c, nu_c_dot) = crate::model::current_in_body(&r, &nu, &self.current_ned);
+        let position = Vector3::new(x[0], x[1], x[2]);
+        let eta_euler = || Pose { position, attitude }.to_euler_array();
+        let f = Vector6::from_column_slice(u) + w;
+        let nu_dot = self.nu_dot_from(&r, eta_euler, &nu, &nu_c, &nu_c_dot, &f)?;
+        xdot.as_mut_slice()[k..k + 6].copy_from_slice(nu_dot.as_slice());
+        Ok(xdot)
     }
 
     /// The acceleration `ν̇` (m/s², rad/s²) at `pose` and `nu` under the total generalised force
@@ -463,10 +526,14 @@ impl<T: Real> Vessel<T> for Craft<T> {
     /// `ν̇ = M⁻¹ (τ + w + M_A ν̇_c − C − D − g)` without forming the terms separately when there
     /// is no current (`C(ν) ν` of `M` in one pass).
     fn acceleration(&self, body: &Body<'_, T>, u: &[T], w: &Vector6<T>) -> Result<Vector6<T>> {
-        let f = Vector6::from_column_slice(u) + w;
-        let nu_dot = self.mass_inverse * self.net_force(body, &f);
-        check_finite("nu_dot", nu_dot.iter())?;
-        Ok(nu_dot)
+        self.nu_dot_from(
+            &body.rotation,
+            || body.pose.to_euler_array(),
+            &body.nu,
+            &body.nu_c,
+            &body.nu_c_dot,
+            &(Vector6::from_column_slice(u) + w),
+        )
     }
 
     fn coriolis_matrix(&self, nu: &Vector6<T>) -> Option<Matrix6<T>> {
@@ -478,7 +545,14 @@ impl<T: Real> Vessel<T> for Craft<T> {
     }
 }
 
-vessel_forms!(Craft, SIGNATURE, inputs = 6, euler = 12, quaternion = 13);
+vessel_forms!(
+    Craft,
+    SIGNATURE,
+    inputs = 6,
+    euler = 12,
+    quaternion = 13,
+    derivative = Self::form_derivative
+);
 
 /// The craft on another scalar: rigid body (kg, m, kg·m²), added mass, linear and nonlinear
 /// damping, restoring term and environment converted, and `M`, `M⁻¹` recomputed by the same

@@ -537,3 +537,92 @@ fn position_rate_is_the_leading_part_of_the_derivative() {
         epsilon = 1e-15
     );
 }
+
+#[test]
+fn own_form_derivative_equals_the_shared_one_bit_for_bit() {
+    // `Craft` supplies its own form derivative (no `Body` round trip); it must be the shared
+    // vessel derivative to the last bit, in both forms, with and without a current and a `w`,
+    // and for every restoring kind and Coriolis option.
+    use crate::model::{AttitudeForm, testing::Rng, vessel_derivative};
+    let mut rng = Rng::new(11);
+    let floating = crate::restoring::FloatingHydrostatics::new(0.05, 0.4, 0.3, 2.0, -0.1).unwrap();
+    let linear = nalgebra::Matrix6::from_fn(|i, j| if i == j { 10.0 + i as f64 } else { 0.5 });
+    let crafts = [
+        auv(true, true),
+        auv(false, false),
+        auv(true, true).with_restoring(Restoring::Floating(floating)),
+        auv(true, false).with_restoring(Restoring::Linear(linear)),
+        auv(true, true).with_added_mass_coriolis(CoriolisOption::WithoutMunkMoment),
+    ];
+    for mut craft in crafts {
+        for current in [
+            crate::Current::default(),
+            crate::Current {
+                speed: 0.4,
+                direction: 0.7,
+                vertical: 0.05,
+            },
+        ] {
+            craft.set_current(current).unwrap();
+            for _ in 0..50 {
+                let eta = Vector6::from_fn(|i, _| {
+                    rng.uniform(-1.0, 1.0) * if i < 3 { 10.0 } else { 1.2 }
+                });
+                let nu = Vector6::from_fn(|_, _| rng.uniform(-1.5, 1.5));
+                let u = Vector6::from_fn(|_, _| rng.uniform(-20.0, 20.0));
+                let w = Vector6::from_fn(|_, _| rng.uniform(-5.0, 5.0));
+                let mut xe = SVector::<f64, 12>::zeros();
+                xe.fixed_rows_mut::<6>(0).copy_from(&eta);
+                xe.fixed_rows_mut::<6>(6).copy_from(&nu);
+                let q = quaternion::from_euler(&Vector3::new(eta[3], eta[4], eta[5]));
+                let mut xq = SVector::<f64, 13>::zeros();
+                xq.fixed_rows_mut::<3>(0).copy_from(&eta.fixed_rows::<3>(0));
+                xq[3] = q.w;
+                xq[4] = q.i;
+                xq[5] = q.j;
+                xq[6] = q.k;
+                xq.fixed_rows_mut::<6>(7).copy_from(&nu);
+                for w in [Vector6::zeros(), w] {
+                    let own =
+                        Model::<f64, 12, 6>::derivative_forced(&craft, 0.0, &xe, &u, &w).unwrap();
+                    let shared =
+                        vessel_derivative(&craft, AttitudeForm::Euler, 0.0, &xe, &u, &w).unwrap();
+                    assert_eq!(own.map(f64::to_bits), shared.map(f64::to_bits));
+                    let own =
+                        Model::<f64, 13, 6>::derivative_forced(&craft, 0.0, &xq, &u, &w).unwrap();
+                    let shared =
+                        vessel_derivative(&craft, AttitudeForm::Quaternion, 0.0, &xq, &u, &w)
+                            .unwrap();
+                    assert_eq!(own.map(f64::to_bits), shared.map(f64::to_bits));
+                }
+                let plain = Model::<f64, 12, 6>::derivative(&craft, 0.0, &xe, &u).unwrap();
+                let shared =
+                    vessel_derivative(&craft, AttitudeForm::Euler, 0.0, &xe, &u, &Vector6::zeros())
+                        .unwrap();
+                assert_eq!(plain, shared);
+            }
+        }
+        // The errors are the shared ones, with the same names.
+        let mut bad = SVector::<f64, 12>::zeros();
+        bad[7] = f64::NAN;
+        let e = Model::<f64, 12, 6>::derivative(&craft, 0.0, &bad, &Vector6::zeros()).unwrap_err();
+        assert!(
+            matches!(e, crate::error::Error::NonFinite { name: "x" }),
+            "{e:?}"
+        );
+        let mut nan_w = Vector6::zeros();
+        nan_w[2] = f64::INFINITY;
+        let e = Model::<f64, 12, 6>::derivative_forced(
+            &craft,
+            0.0,
+            &SVector::zeros(),
+            &Vector6::zeros(),
+            &nan_w,
+        )
+        .unwrap_err();
+        assert!(
+            matches!(e, crate::error::Error::NonFinite { name: "w" }),
+            "{e:?}"
+        );
+    }
+}

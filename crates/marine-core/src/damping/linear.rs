@@ -190,8 +190,9 @@ impl<T: Real> LinearDamping<T> {
 
     /// The damping term `D ν_r` of the left-hand side (N, N·m) for the relative velocity
     /// `ν_r = [u, v, w, p, q, r]` (m/s, rad/s). The force on the craft is its negative.
+    #[inline(always)]
     pub fn damping(&self, nu_r: &Vector6<T>) -> Vector6<T> {
-        self.matrix * nu_r
+        crate::math::mul6(&self.matrix, nu_r)
     }
 
     /// The same damping expressed at CO when `self` was given at a point P at `r` (m):

@@ -64,6 +64,7 @@ impl<T: Real> QuadraticDamping<T> {
     }
 
     /// The damping term `D_n(ν_r) ν_r` (N, N·m), whose i-th element is `−X_i |ν_i| ν_i`.
+    #[inline(always)]
     pub fn damping(&self, nu_r: &Vector6<T>) -> Vector6<T> {
         self.coefficients(nu_r).component_mul(nu_r)
     }

@@ -232,7 +232,7 @@ where
 
 /// Writes `η̇` into the first pose entries of `xdot` and returns the attitude and `R`.
 #[inline(always)]
-fn pose_rate_into<T: Real>(
+pub(crate) fn pose_rate_into<T: Real>(
     form: AttitudeForm,
     x: &[T],
     nu: &Vector6<T>,
@@ -474,14 +474,26 @@ form_adapter!(
 /// time by `$sig` (the model's `VesselSignature` constant).
 macro_rules! vessel_forms {
     ($ty:ident, $sig:expr, inputs = $nu:literal, euler = $ne:literal, quaternion = $nq:literal) => {
+        $crate::model::vessel_forms!(
+            $ty, $sig, inputs = $nu, euler = $ne, quaternion = $nq,
+            derivative = $crate::model::vessel_derivative_sized
+        );
+    };
+    // `derivative = f`: a function with the signature of `vessel_derivative_sized` that the
+    // model supplies for its derivative (bit for bit the shared one; `Craft` uses it to skip the
+    // `Body` round trip through memory).
+    (
+        $ty:ident, $sig:expr, inputs = $nu:literal, euler = $ne:literal, quaternion = $nq:literal,
+        derivative = $deriv:path
+    ) => {
         const _: () = {
             assert!($sig.inputs.len() == $nu);
             assert!($sig.actuator_states.len() + 12 == $ne);
             assert!($sig.actuator_states.len() + 13 == $nq);
         };
 
-        $crate::model::vessel_forms!(@form $ty, $ne, $nu, Euler, None, 6);
-        $crate::model::vessel_forms!(@form $ty, $nq, $nu, Quaternion, Some(3), 7);
+        $crate::model::vessel_forms!(@form $ty, $ne, $nu, Euler, None, 6, $deriv);
+        $crate::model::vessel_forms!(@form $ty, $nq, $nu, Quaternion, Some(3), 7, $deriv);
 
         impl<T: $crate::real::Real> $ty<T> {
             /// The model as the state-space model with Euler angles,
@@ -497,7 +509,7 @@ macro_rules! vessel_forms {
             }
         }
     };
-    (@form $ty:ident, $nx:literal, $nu:literal, $form:ident, $quaternion:expr, $positions:literal) => {
+    (@form $ty:ident, $nx:literal, $nu:literal, $form:ident, $quaternion:expr, $positions:literal, $deriv:path) => {
         impl<T: $crate::real::Real> $crate::model::Model<T, $nx, $nu> for $ty<T> {
             #[inline]
             fn derivative(
@@ -506,7 +518,7 @@ macro_rules! vessel_forms {
                 x: &nalgebra::SVector<T, $nx>,
                 u: &nalgebra::SVector<T, $nu>,
             ) -> $crate::error::Result<nalgebra::SVector<T, $nx>> {
-                $crate::model::vessel_derivative_sized(
+                $deriv(
                     self,
                     $crate::model::AttitudeForm::$form,
                     t,
@@ -524,7 +536,7 @@ macro_rules! vessel_forms {
                 u: &nalgebra::SVector<T, $nu>,
                 w: &nalgebra::Vector6<T>,
             ) -> $crate::error::Result<nalgebra::SVector<T, $nx>> {
-                $crate::model::vessel_derivative_sized(
+                $deriv(
                     self,
                     $crate::model::AttitudeForm::$form,
                     t,

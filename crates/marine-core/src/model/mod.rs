@@ -62,11 +62,13 @@ pub use forms::{
     vessel_derivative_into,
 };
 pub(crate) use forms::{
-    vessel_accessors, vessel_derivative_sized, vessel_forms, vessel_semi_implicit_euler_sized,
+    pose_rate_into, vessel_accessors, vessel_derivative_sized, vessel_forms,
+    vessel_semi_implicit_euler_sized,
 };
 pub use signature::{
     EULER_STATES, FORCE_INPUTS, InputSpec, QUATERNION_STATES, Quantity, Role, Signature,
 };
+pub(crate) use vessel::current_in_body;
 pub use vessel::{Body, Forces, TimeVaryingCurrent, Vessel, VesselSignature, replace_current};
 
 use nalgebra::{SVector, Vector6};

@@ -73,17 +73,7 @@ impl<'a, T: Real> Body<'a, T> {
         current_ned: &Vector3<T>,
         actuators: &'a [T],
     ) -> Self {
-        let (nu_c, nu_c_dot) = if current_ned.iter().all(|v| *v == T::zero()) {
-            (Vector6::zeros(), Vector6::zeros())
-        } else {
-            let v_c = rotation.transpose() * current_ned;
-            let omega = Vector3::new(nu[3], nu[4], nu[5]);
-            let a_c = -omega.cross(&v_c);
-            (
-                Vector6::new(v_c.x, v_c.y, v_c.z, T::zero(), T::zero(), T::zero()),
-                Vector6::new(a_c.x, a_c.y, a_c.z, T::zero(), T::zero(), T::zero()),
-            )
-        };
+        let (nu_c, nu_c_dot) = current_in_body(&rotation, &nu, current_ned);
         Self {
             t,
             pose,
@@ -105,6 +95,28 @@ impl<'a, T: Real> Body<'a, T> {
     /// state has one.
     pub fn eta_euler(&self) -> Vector6<T> {
         self.pose.to_euler_array()
+    }
+}
+
+/// The current in `{b}` from its velocity `v_cⁿ` in `{n}` (m/s): `ν_c = [Rᵀ v_cⁿ; 0]` and
+/// `ν̇_c = [−ω × Rᵀ v_cⁿ; 0]` (m/s, m/s²) for a constant `v_cⁿ`, both zero with no arithmetic when
+/// `v_cⁿ = 0` (what [`Body::with_current_velocity`] stores).
+#[inline(always)]
+pub(crate) fn current_in_body<T: Real>(
+    rotation: &Matrix3<T>,
+    nu: &Vector6<T>,
+    current_ned: &Vector3<T>,
+) -> (Vector6<T>, Vector6<T>) {
+    if current_ned.iter().all(|v| *v == T::zero()) {
+        (Vector6::zeros(), Vector6::zeros())
+    } else {
+        let v_c = rotation.transpose() * current_ned;
+        let omega = Vector3::new(nu[3], nu[4], nu[5]);
+        let a_c = -omega.cross(&v_c);
+        (
+            Vector6::new(v_c.x, v_c.y, v_c.z, T::zero(), T::zero(), T::zero()),
+            Vector6::new(a_c.x, a_c.y, a_c.z, T::zero(), T::zero(), T::zero()),
+        )
     }
 }
 

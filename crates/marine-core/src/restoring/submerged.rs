@@ -44,6 +44,7 @@ use crate::real::Real;
 /// approx::assert_relative_eq!(g[2], 10.0);      // g₃ = −(W − B): the net force pulls up
 /// ```
 #[doc(alias = "gRvect")]
+#[inline(always)]
 pub fn restoring_rotation<T: Real>(
     weight: T,
     buoyancy: T,

@@ -496,6 +496,7 @@ impl<T: Real> RigidBody<T> {
     /// ```
     ///
     /// (seed slides p. 4, the velocity terms of the Newton–Euler equations).
+    #[inline(always)]
     pub fn coriolis_force(&self, nu: &Vector6<T>) -> Vector6<T> {
         crate::coriolis::force_symmetric(&self.mass_matrix, nu)
     }
