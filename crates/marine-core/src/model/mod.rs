@@ -43,6 +43,7 @@ mod cast;
 #[cfg(feature = "alloc")]
 mod erased;
 mod forms;
+pub(crate) mod planar;
 mod signature;
 #[cfg(test)]
 pub(crate) mod testing;
@@ -64,6 +65,7 @@ pub use forms::{
 pub(crate) use forms::{
     vessel_accessors, vessel_derivative_sized, vessel_forms, vessel_semi_implicit_euler_sized,
 };
+pub use planar::{horizontal_force, planar_position_rate};
 pub use signature::{
     EULER_STATES, FORCE_INPUTS, InputSpec, QUATERNION_STATES, Quantity, Role, Signature,
 };
@@ -92,22 +94,6 @@ impl AttitudeForm {
             AttitudeForm::Euler => 6,
             AttitudeForm::Quaternion => 7,
         }
-    }
-}
-
-/// The horizontal-plane part `[X, Y, N]` (N, N, N·m) of a generalised force
-/// `w = [X, Y, Z, K, M, N]` in `{b}`, for a surge–sway–yaw model's [`Model::derivative_forced`].
-///
-/// # Errors
-/// [`Error::Unsupported`] when `Z`, `K` or `M` is non-zero: a 3-DOF model has no heave, roll or
-/// pitch for them to act on (dropping them silently would hide a wave or tether load).
-pub fn horizontal_force<T: Real>(w: &Vector6<T>) -> Result<nalgebra::Vector3<T>> {
-    if w[2] == T::zero() && w[3] == T::zero() && w[4] == T::zero() {
-        Ok(nalgebra::Vector3::new(w[0], w[1], w[5]))
-    } else {
-        Err(Error::Unsupported {
-            what: "a heave force or a roll or pitch moment (w[2..5] non-zero) on a surge-sway-yaw model",
-        })
     }
 }
 

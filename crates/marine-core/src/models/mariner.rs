@@ -45,13 +45,27 @@
 //! * The rudder state has the sign of the command (see above): MSS's state `x(7)` is `−δ`.
 //! * A state with `U = √(u² + v²) = 0` (the prime system is undefined) is reported as
 //!   [`Error::OutOfRange`] instead of producing NaN.
+//!
+//! ## External force (not in MSS)
+//! [`Model::derivative_forced`] takes `w = [X, Y, Z, K, M, N]` (N, N·m in `{b}` about the CO);
+//! its `X`, `Y`, `N` enter the prime equations above as `X' += X/(½ρU²L²)`,
+//! `Y' += Y/(½ρU²L²)`, `N' += N/(½ρU²L³)`, that is
+//!
+//! ```text
+//! M Δν̇ = [X, Y, N],   M = ½ρL³ [m'₁₁ 0 0; 0 m'₂₂ L m'₂₃; 0 L m'₃₂ L² m'₃₃]   (kg, kg·m, kg·m²)
+//! ```
+//!
+//! (the prime masses made dimensional with `½ρL³`, `½ρL⁴`, `½ρL⁵`). This needs a water density:
+//! `ρ = 1025 kg/m³` unless set with [`Mariner::with_water_density`]. `Z`, `K` and `M` have no
+//! degree of freedom to act on and are refused ([`Error::Unsupported`]).
 
-use nalgebra::{Matrix2, Matrix3, SVector, Vector3};
+use nalgebra::{Matrix2, Matrix3, SVector, Vector3, Vector6};
 
 use super::rudder::{RudderServo, positive};
 use crate::error::{Error, Result, check_finite};
 use crate::model::Model;
-use crate::model::{InputSpec, Quantity, Role, Signature};
+use crate::model::planar::{self, RUDDER_STATE, SURGE_SWAY_YAW};
+use crate::model::{Quantity, Signature};
 use crate::real::{Real, cst, to_f64};
 
 /// Names of the seven states `[x, y, ψ, u, v, r, δ]`, in order.
@@ -60,27 +74,9 @@ pub const STATE_NAMES: [&str; 7] = ["x", "y", "psi", "u", "v", "r", "delta"];
 pub const INPUT_NAMES: [&str; 1] = ["delta_c"];
 
 /// Names, units and roles of the Mariner: `x = [x, y, ψ, u, v, r, δ]` (`u` the surge perturbation from `U₀`), `u = [δ_c]` (rad, ±40°).
-pub const SIGNATURE: Signature = Signature::plain(
-    "mariner",
-    &[
-        Quantity::new("x", "m", Role::North),
-        Quantity::new("y", "m", Role::East),
-        Quantity::new("psi", "rad", Role::Yaw),
-        Quantity::new("u", "m/s", Role::Surge),
-        Quantity::new("v", "m/s", Role::Sway),
-        Quantity::new("r", "rad/s", Role::YawRate),
-        Quantity::new("delta", "rad", Role::Rudder),
-    ],
-    &[InputSpec::limited(
-        "delta_c",
-        "rad",
-        Role::Rudder,
-        -40.0 * core::f64::consts::PI / 180.0,
-        40.0 * core::f64::consts::PI / 180.0,
-        1,
-    )],
-    3,
-);
+pub const SIGNATURE: Signature =
+    Signature::plain("mariner", &STATES, &[planar::rudder_command(40.0, 1)], 3);
+const STATES: [Quantity; 7] = planar::states(&SURGE_SWAY_YAW, &[RUDDER_STATE]);
 /// The MSS default nominal speed `U₀` = 15 kn = 7.7175 m/s (mariner.m).
 pub const NOMINAL_SPEED: f64 = 7.7175;
 /// The length between perpendiculars `L` = 160.93 m (mariner.m; Chislett & Strøm-Tejsen 1965).
@@ -121,6 +117,10 @@ pub struct Mariner<T: Real = f64> {
     inv_m_sy: Matrix2<T>,
     /// Hydrodynamic derivatives (×10⁻⁵ in the source), in the order of [`Coefficients`].
     k: Coefficients<T>,
+    /// Water density `ρ` (kg/m³) and the inverse of the dimensional inertia `M` (module
+    /// documentation) for an external force.
+    rho: T,
+    m_dim_inv: Matrix3<T>,
 }
 
 /// The non-dimensional hydrodynamic derivatives of Chislett & Strøm-Tejsen (1965) as listed in
@@ -239,7 +239,7 @@ impl<T: Real> Mariner<T> {
             n0uu: e(3.0),
         };
         let length = c(LENGTH);
-        Ok(Self {
+        let mut ship = Self {
             u0,
             length,
             inv_length: T::one() / length,
@@ -252,7 +252,24 @@ impl<T: Real> Mariner<T> {
             inv_m11: T::one() / m11,
             inv_m_sy,
             k,
-        })
+            rho: planar::default_water_density(),
+            m_dim_inv: Matrix3::zeros(),
+        };
+        ship.m_dim_inv = ship.dimensional_inertia_inverse()?;
+        Ok(ship)
+    }
+
+    planar::water_density_builder!("Mariner");
+
+    /// The dimensional inertia `M = ½ρL³ [m'₁₁ 0 0; 0 m'₂₂ L m'₂₃; 0 L m'₃₂ L² m'₃₃]` (kg, kg·m,
+    /// kg·m²) in the order `[u, v, r]`, with which an external force `[X, Y, N]` accelerates
+    /// the ship: `M Δν̇ = [X, Y, N]` (module documentation).
+    pub fn mass_matrix(&self) -> Matrix3<T> {
+        planar::prime_mass_dimensional(&self.m_prime, self.rho, self.length, [false, false, true])
+    }
+
+    fn dimensional_inertia_inverse(&self) -> Result<Matrix3<T>> {
+        planar::inertia_inverse(self.mass_matrix())
     }
 
     /// The nominal speed `U₀` (m/s).
@@ -265,21 +282,12 @@ impl<T: Real> Mariner<T> {
         self.length
     }
 
-    /// The rudder servo (40°, 5°/s, `T_δ` = 1 s; MSS mariner.m, where 40° replaced the original 30°
-    /// in 2003 to allow the IMO 35° turning circle).
-    pub fn rudder(&self) -> &RudderServo<T> {
-        &self.rudder
-    }
-
-    /// The maximum rudder angle `δ_max` = 40° (rad).
-    pub fn max_rudder_angle(&self) -> T {
-        self.rudder.max_angle
-    }
-
-    /// The maximum rudder rate `δ̇_max` = 5°/s (rad/s).
-    pub fn max_rudder_rate(&self) -> T {
-        self.rudder.max_rate
-    }
+    planar::rudder_accessors!(
+        "The rudder servo (40°, 5°/s, `T_δ` = 1 s; MSS mariner.m, where 40° replaced the \
+         original 30° in 2003 to allow the IMO 35° turning circle).",
+        "40°",
+        "5°/s"
+    );
 
     /// The non-dimensional (prime) mass matrix `[m'₁₁ 0 0; 0 m'₂₂ m'₂₃; 0 m'₃₂ m'₃₃]`, in units of
     /// `½ρL³` (mass), `½ρL⁴` (mass·length) and `½ρL⁵` (inertia); not symmetric (`m'₂₃ ≠ m'₃₂`).
@@ -289,7 +297,7 @@ impl<T: Real> Mariner<T> {
 
     /// The speed `U = √(u² + v²)` (m/s) of the state `x`.
     pub fn speed(&self, x: &SVector<T, 7>) -> T {
-        (x[3] * x[3] + x[4] * x[4]).sqrt()
+        planar::speed(x[3], x[4])
     }
 
     /// The body acceleration `[u̇, v̇, ṙ]` (m/s², m/s², rad/s²) for the velocity `ν = [u, v, r]`
@@ -376,27 +384,35 @@ impl<T: Real> Model<T, 7, 1> for Mariner<T> {
     fn derivative(&self, _t: T, x: &SVector<T, 7>, u: &SVector<T, 1>) -> Result<SVector<T, 7>> {
         check_finite("x", x.iter())?;
         check_finite("u", u.iter())?;
-        let (s, c) = x[2].sin_cos();
+        let e = planar::planar_position_rate(x[2], x[3], x[4], x[5]);
         let a = self.acceleration(&Vector3::new(x[3], x[4], x[5]), x[6])?;
+        let rate = self.rudder.rate(x[6], u[0]);
         Ok(SVector::<T, 7>::from([
-            c * x[3] - s * x[4],
-            s * x[3] + c * x[4],
-            x[5],
-            a[0],
-            a[1],
-            a[2],
-            self.rudder.rate(x[6], u[0]),
+            e[0], e[1], e[2], a[0], a[1], a[2], rate,
         ]))
     }
 
+    /// `ẋ` under the external force `w`: `[u̇, v̇, ṙ]` gain `M⁻¹ [X, Y, N]` (module
+    /// documentation).
+    ///
+    /// # Errors
+    /// As [`Model::derivative`]; [`Error::Unsupported`] for a non-zero `Z`, `K` or `M`;
+    /// [`Error::NonFinite`] for a non-finite `X`, `Y` or `N`.
+    fn derivative_forced(
+        &self,
+        t: T,
+        x: &SVector<T, 7>,
+        u: &SVector<T, 1>,
+        w: &Vector6<T>,
+    ) -> Result<SVector<T, 7>> {
+        let f = planar::horizontal_force(w)?;
+        let mut xdot = self.derivative(t, x, u)?;
+        planar::add_acceleration(&mut xdot, [3, 4, 5], &self.m_dim_inv, &f)?;
+        Ok(xdot)
+    }
+
     fn position_rate(&self, _t: T, x: &SVector<T, 7>, _u: &SVector<T, 1>) -> Result<SVector<T, 7>> {
-        check_finite("x", x.iter())?;
-        let (s, c) = x[2].sin_cos();
-        let mut d = SVector::<T, 7>::zeros();
-        d[0] = c * x[3] - s * x[4];
-        d[1] = s * x[3] + c * x[4];
-        d[2] = x[5];
-        Ok(d)
+        planar::checked_position_rate(x)
     }
 
     fn position_len(&self) -> usize {
@@ -404,12 +420,14 @@ impl<T: Real> Model<T, 7, 1> for Mariner<T> {
     }
 }
 
-/// The Mariner on another scalar: [`Mariner::new`] at the cast nominal speed `U₀` (m/s); no environment, no current (`E = 0`).
+/// The Mariner on another scalar: [`Mariner::new`] at the cast nominal speed `U₀` (m/s) with the
+/// cast water density (kg/m³); no environment, no current (`E = 0`).
 impl<T: Real> crate::model::Cast for Mariner<T> {
     type On<S: Real> = Mariner<S>;
 
     fn cast<S: Real>(&self) -> Result<Mariner<S>> {
-        Mariner::new(crate::model::recast(self.nominal_speed()))
+        use crate::model::recast;
+        Mariner::new(recast(self.u0))?.with_water_density(recast(self.rho))
     }
 }
 
@@ -533,6 +551,85 @@ mod tests {
                 .is_err()
         );
         assert!(RudderServo::<f64>::from_degrees(-1.0, 1.0, 1.0).is_err());
+    }
+
+    #[test]
+    fn external_force_through_the_dimensional_prime_inertia() {
+        use crate::model::planar::testing::check_forced;
+        use crate::model::testing::Rng;
+        let mut rng = Rng::new(0x3a7);
+        for rho in [1025.0, 1000.0] {
+            let m = ship().with_water_density(rho).unwrap();
+            assert_eq!(m.water_density(), rho);
+            // M = ½ρL³ [m'₁₁ 0 0; 0 m'₂₂ L m'₂₃; 0 L m'₃₂ L² m'₃₃], by hand from mariner.m.
+            let (l, e) = (LENGTH, 1e-5);
+            let k = 0.5 * rho * l * l * l;
+            let (mp, xg) = (798.0 * e, -0.023);
+            let m_dim = Matrix3::new(
+                k * (mp + 42.0 * e),
+                0.0,
+                0.0,
+                0.0,
+                k * (mp + 748.0 * e),
+                k * l * (mp * xg + 9.354 * e),
+                0.0,
+                k * l * (mp * xg - 4.646 * e),
+                k * l * l * (39.2 * e + 43.8 * e),
+            );
+            assert_relative_eq!(m.mass_matrix(), m_dim, max_relative = 1e-12);
+            for _ in 0..20 {
+                let x = SVector::<f64, 7>::from_fn(|i, _| match i {
+                    3 => rng.uniform(3.0, 9.0),
+                    4 => rng.uniform(-1.0, 1.0),
+                    5 => rng.uniform(-0.02, 0.02),
+                    6 => rng.uniform(-0.5, 0.5),
+                    _ => rng.uniform(-100.0, 100.0),
+                });
+                let f = Vector3::new(
+                    rng.uniform(-1e5, 1e5),
+                    rng.uniform(-1e5, 1e5),
+                    rng.uniform(-1e7, 1e7),
+                );
+                let u = input(rng.uniform(-0.5, 0.5));
+                check_forced(&m, &x, &u, [3, 4, 5], [0, 1, 5], &m_dim, &f);
+                // The same as the equivalent prime force inside the equations: with U²/L and
+                // the prime inverse, Δu̇ = (U²/L) X'/m'₁₁ for X' = X/(½ρU²L²).
+                let uu = m.speed(&x);
+                let free = m.derivative(0.0, &x, &u).unwrap();
+                let w = Vector6::new(f.x, 0.0, 0.0, 0.0, 0.0, 0.0);
+                let forced = m.derivative_forced(0.0, &x, &u, &w).unwrap();
+                let x_prime = f.x / (0.5 * rho * uu * uu * l * l);
+                let du = uu * uu / l * x_prime / m.mass_matrix_prime()[(0, 0)];
+                assert_relative_eq!(forced[3] - free[3], du, max_relative = 1e-8);
+            }
+        }
+        // The unforced derivative does not depend on ρ.
+        let x = state(7.0, 0.3, 0.004, 0.1);
+        let a = ship().derivative(0.0, &x, &input(0.2)).unwrap();
+        let b = ship()
+            .with_water_density(1000.0)
+            .unwrap()
+            .derivative(0.0, &x, &input(0.2))
+            .unwrap();
+        assert_eq!(a, b);
+    }
+
+    #[test]
+    fn water_density_is_checked_and_cast() {
+        use crate::model::Cast;
+        for rho in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            assert!(ship().with_water_density(rho).is_err());
+        }
+        assert!(matches!(
+            ship().with_water_density(-1.0),
+            Err(Error::OutOfRange { name: "rho", .. })
+        ));
+        assert_eq!(ship().water_density(), 1025.0);
+        let m = ship().with_water_density(1010.0).unwrap();
+        let m32: Mariner<f32> = m.cast().unwrap();
+        assert_eq!(m32.water_density(), 1010.0);
+        let back: Mariner<f64> = m32.cast().unwrap();
+        assert_eq!(back.water_density(), 1010.0);
     }
 
     #[test]

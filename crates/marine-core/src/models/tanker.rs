@@ -42,14 +42,30 @@
 //!   `sqrt` of a negative number and returns a complex derivative; here `c|c| = max(c², 0)`,
 //!   no rudder inflow. Identical wherever MSS is real.
 //! * `u ≤ 0` is a typed error ([`Error::OutOfRange`] naming `u`), as MSS's `error` call.
+//!
+//! ## External force (not in MSS)
+//! The coefficients are normalised by the ship's **mass** `m` and length `L`, not by `½ρL³`:
+//! `m₁₁ = 1 − X_u̇` (mass units), `m₃₃ = k_z² − N_ṙ` (`k_z` the yaw radius of gyration over `L`),
+//! `d₁₁ = 1 + X_vr` (the Coriolis term `m v r` over `m`) — Norrbin's bis system (mass unit `m`,
+//! length unit `L`), in which the equations above are the dimensional ones divided by `m`. An
+//! external force `[X, Y, N]` (N, N, N·m) of `w = [X, Y, Z, K, M, N]` therefore adds
+//!
+//! ```text
+//! M Δν̇ = [X, Y, N],   M = m diag(m₁₁, m₂₂, L² m₃₃)   (kg, kg, kg·m²; at the water depth)
+//! ```
+//!
+//! Neither the source nor MSS gives `m` (the accelerations without `w` do not need it), so an
+//! external force needs [`Tanker::with_mass`]; without it a non-zero `w` is
+//! [`Error::Unsupported`]. `Z`, `K` and `M` have no degree of freedom to act on and are refused.
 
-use nalgebra::{SVector, Vector3};
+use nalgebra::{Matrix3, SVector, Vector3, Vector6};
 
-use super::rudder::{RudderServo, sat};
+use super::rudder::{RudderServo, positive, sat};
 use crate::Environment;
 use crate::error::{Error, Result, check_finite};
 use crate::model::Model;
-use crate::model::{InputSpec, Quantity, Role, Signature};
+use crate::model::planar::{self, RUDDER_STATE, SHAFT_STATE, SURGE_SWAY_YAW};
+use crate::model::{Quantity, Role, Signature};
 use crate::real::{Real, cst, to_f64};
 
 /// Names of the eight states `[x, y, ψ, u, v, r, δ, n]`, in order.
@@ -60,36 +76,14 @@ pub const INPUT_NAMES: [&str; 2] = ["delta_c", "n_c"];
 /// Names, units and roles of the tanker: `x = [x, y, ψ, u, v, r, δ, n]`, `u = [δ_c, n_c]` (rad ±10°, rad/s ±80 rpm).
 pub const SIGNATURE: Signature = Signature::plain(
     "tanker",
+    &STATES,
     &[
-        Quantity::new("x", "m", Role::North),
-        Quantity::new("y", "m", Role::East),
-        Quantity::new("psi", "rad", Role::Yaw),
-        Quantity::new("u", "m/s", Role::Surge),
-        Quantity::new("v", "m/s", Role::Sway),
-        Quantity::new("r", "rad/s", Role::YawRate),
-        Quantity::new("delta", "rad", Role::Rudder),
-        Quantity::new("n", "rad/s", Role::Shaft),
-    ],
-    &[
-        InputSpec::limited(
-            "delta_c",
-            "rad",
-            Role::Rudder,
-            -10.0 * core::f64::consts::PI / 180.0,
-            10.0 * core::f64::consts::PI / 180.0,
-            -1,
-        ),
-        InputSpec::limited(
-            "n_c",
-            "rad/s",
-            Role::Shaft,
-            -80.0 * core::f64::consts::PI / 30.0,
-            80.0 * core::f64::consts::PI / 30.0,
-            1,
-        ),
+        planar::rudder_command(10.0, -1),
+        planar::shaft_command("n_c", Role::Shaft, 80.0, 1),
     ],
     3,
 );
+const STATES: [Quantity; 8] = planar::states(&SURGE_SWAY_YAW, &[RUDDER_STATE, SHAFT_STATE]);
 /// Length `L` = 304.8 m (tanker.m).
 pub const LENGTH: f64 = 304.8;
 /// Draft `T` = 18.46 m (tanker.m).
@@ -173,6 +167,10 @@ pub struct Tanker<T: Real = f64> {
     /// `m₁₁`, `m₂₂`, `m₃₃` at the depth.
     m: Vector3<T>,
     k: Coefficients<T>,
+    /// The ship's mass `m` (kg), if given ([`Tanker::with_mass`]), and then
+    /// `M⁻¹ = diag(1/(m m₁₁), 1/(m m₂₂), 1/(m L² m₃₃))` for an external force.
+    mass: Option<T>,
+    m_dim_inv: Option<Matrix3<T>>,
 }
 
 impl<T: Real> Tanker<T> {
@@ -260,7 +258,43 @@ impl<T: Real> Tanker<T> {
             tm: c(50.0),
             m,
             k,
+            mass: None,
+            m_dim_inv: None,
         })
+    }
+
+    /// The tanker with its mass `m` (kg, the mass of the bis normalisation), so that
+    /// [`Model::derivative_forced`] can take an external force: `M Δν̇ = [X, Y, N]` with
+    /// `M = m diag(m₁₁, m₂₂, L² m₃₃)` (module documentation). The accelerations without `w` do
+    /// not depend on it.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] / [`Error::OutOfRange`] (naming `mass`) unless `m` is finite and `> 0`.
+    pub fn with_mass(mut self, mass: T) -> Result<Self> {
+        let mass = positive("mass", mass)?;
+        self.mass = Some(mass);
+        self.m_dim_inv = Some(planar::inertia_inverse(self.dimensional_inertia(mass))?);
+        Ok(self)
+    }
+
+    /// The ship's mass `m` (kg) given to [`Tanker::with_mass`], if any.
+    pub fn mass(&self) -> Option<T> {
+        self.mass
+    }
+
+    /// The dimensional inertia `M = m diag(m₁₁, m₂₂, L² m₃₃)` (kg, kg, kg·m²) in the order
+    /// `[u, v, r]` at this depth, if the mass is known ([`Tanker::with_mass`]).
+    pub fn mass_matrix(&self) -> Option<Matrix3<T>> {
+        self.mass.map(|m| self.dimensional_inertia(m))
+    }
+
+    fn dimensional_inertia(&self, mass: T) -> Matrix3<T> {
+        let l = self.length;
+        Matrix3::from_diagonal(&Vector3::new(
+            mass * self.m[0],
+            mass * self.m[1],
+            mass * l * l * self.m[2],
+        ))
     }
 
     /// The environment (its water depth sets `z`).
@@ -278,20 +312,11 @@ impl<T: Real> Tanker<T> {
         self.length
     }
 
-    /// The rudder servo: 10°, 2.33°/s, `T_δ` = 1 s (tanker.m).
-    pub fn rudder(&self) -> &RudderServo<T> {
-        &self.rudder
-    }
-
-    /// The maximum rudder angle `δ_max` = 10° (rad).
-    pub fn max_rudder_angle(&self) -> T {
-        self.rudder.max_angle
-    }
-
-    /// The maximum rudder rate `δ̇_max` = 2.33°/s (rad/s).
-    pub fn max_rudder_rate(&self) -> T {
-        self.rudder.max_rate
-    }
+    planar::rudder_accessors!(
+        "The rudder servo: 10°, 2.33°/s, `T_δ` = 1 s (tanker.m).",
+        "10°",
+        "2.33°/s"
+    );
 
     /// The shaft speed limit 80 rpm (rad/s).
     pub fn max_shaft_speed(&self) -> T {
@@ -306,7 +331,7 @@ impl<T: Real> Tanker<T> {
 
     /// The speed `U = √(u² + v²)` (m/s) of the state `x`.
     pub fn speed(&self, x: &SVector<T, 8>) -> T {
-        (x[3] * x[3] + x[4] * x[4]).sqrt()
+        planar::speed(x[3], x[4])
     }
 
     /// The shaft acceleration `ṅ = (sat(n_c, 80 rpm) − n)/50 s` (rad/s²).
@@ -390,27 +415,46 @@ impl<T: Real> Model<T, 8, 2> for Tanker<T> {
         check_finite("x", x.iter())?;
         check_finite("u", u.iter())?;
         let a = self.acceleration(&Vector3::new(x[3], x[4], x[5]), x[6], x[7])?;
-        let (s, c) = x[2].sin_cos();
-        Ok(SVector::<T, 8>::from([
-            c * x[3] - s * x[4],
-            s * x[3] + c * x[4],
-            x[5],
-            a[0],
-            a[1],
-            a[2],
+        let e = planar::planar_position_rate(x[2], x[3], x[4], x[5]);
+        let (rudder, shaft) = (
             self.rudder.rate(x[6], u[0]),
             self.shaft_acceleration(x[7], u[1]),
+        );
+        Ok(SVector::<T, 8>::from([
+            e[0], e[1], e[2], a[0], a[1], a[2], rudder, shaft,
         ]))
     }
 
+    /// `ẋ` under the external force `w`: `[u̇, v̇, ṙ]` gain `M⁻¹ [X, Y, N]`,
+    /// `M = m diag(m₁₁, m₂₂, L² m₃₃)` (module documentation).
+    ///
+    /// # Errors
+    /// As [`Model::derivative`]; [`Error::Unsupported`] for a non-zero `Z`, `K` or `M`, or for
+    /// any non-zero `w` when the mass is not set ([`Tanker::with_mass`]); [`Error::NonFinite`]
+    /// for a non-finite `X`, `Y` or `N`.
+    fn derivative_forced(
+        &self,
+        t: T,
+        x: &SVector<T, 8>,
+        u: &SVector<T, 2>,
+        w: &Vector6<T>,
+    ) -> Result<SVector<T, 8>> {
+        let f = planar::horizontal_force(w)?;
+        let mut xdot = self.derivative(t, x, u)?;
+        match &self.m_dim_inv {
+            Some(m_inv) => planar::add_acceleration(&mut xdot, [3, 4, 5], m_inv, &f)?,
+            None if planar::is_zero(&f) => {}
+            None => {
+                return Err(Error::Unsupported {
+                    what: "an external force on the tanker without its mass (set it with Tanker::with_mass)",
+                });
+            }
+        }
+        Ok(xdot)
+    }
+
     fn position_rate(&self, _t: T, x: &SVector<T, 8>, _u: &SVector<T, 2>) -> Result<SVector<T, 8>> {
-        check_finite("x", x.iter())?;
-        let (s, c) = x[2].sin_cos();
-        let mut d = SVector::<T, 8>::zeros();
-        d[0] = c * x[3] - s * x[4];
-        d[1] = s * x[3] + c * x[4];
-        d[2] = x[5];
-        Ok(d)
+        planar::checked_position_rate(x)
     }
 
     fn position_len(&self) -> usize {
@@ -418,12 +462,17 @@ impl<T: Real> Model<T, 8, 2> for Tanker<T> {
     }
 }
 
-/// The tanker on another scalar: [`Tanker::new`] in the cast environment (its water depth gives the shallow-water terms); no current (`E = 0`).
+/// The tanker on another scalar: [`Tanker::new`] in the cast environment (its water depth gives
+/// the shallow-water terms), with the cast mass (kg) if set; no current (`E = 0`).
 impl<T: Real> crate::model::Cast for Tanker<T> {
     type On<S: Real> = Tanker<S>;
 
     fn cast<S: Real>(&self) -> Result<Tanker<S>> {
-        Tanker::new(crate::model::Cast::cast(self.environment())?)
+        let ship = Tanker::new(crate::model::Cast::cast(self.environment())?)?;
+        match self.mass {
+            Some(m) => ship.with_mass(crate::model::recast(m)),
+            None => Ok(ship),
+        }
     }
 }
 
@@ -431,7 +480,7 @@ impl<T: Real> crate::model::Cast for Tanker<T> {
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
-    use nalgebra::Vector2;
+    use nalgebra::{Matrix3, Vector2};
 
     fn at_depth(h: f64) -> Result<Tanker<f64>> {
         Tanker::new(Environment {
@@ -523,6 +572,82 @@ mod tests {
         x0[6] = 0.0;
         let f0 = m.derivative(0.0, &x0, &Vector2::new(0.1, -0.3)).unwrap();
         assert_eq!(f[5], f0[5], "no rudder force without inflow");
+    }
+
+    #[test]
+    fn external_force_through_the_mass_normalised_inertia() {
+        use crate::model::planar::testing::check_forced;
+        use crate::model::testing::Rng;
+        let mut rng = Rng::new(0x7a4);
+        let mass = 2.2e8; // an arbitrary mass of the order of the ship's (kg)
+        for h in [f64::INFINITY, 40.0] {
+            let m = at_depth(h).unwrap().with_mass(mass).unwrap();
+            let z = m.depth_parameter();
+            // M = m diag(m₁₁, m₂₂, L² m₃₃) with tanker.m's depth-dependent masses.
+            let m_dim = Matrix3::from_diagonal(&Vector3::new(
+                mass * (1.050 + 0.05 * z),
+                mass * (2.020 + 0.387 * z),
+                mass * LENGTH * LENGTH * (0.1232 + 0.0045 * z),
+            ));
+            assert_relative_eq!(m.mass_matrix().unwrap(), m_dim, max_relative = 1e-14);
+            for _ in 0..20 {
+                let x = SVector::<f64, 8>::from_fn(|i, _| match i {
+                    3 => rng.uniform(3.0, 9.0),
+                    4 => rng.uniform(-1.0, 1.0),
+                    5 => rng.uniform(-0.01, 0.01),
+                    6 => rng.uniform(-0.2, 0.2),
+                    7 => rng.uniform(2.0, 8.0),
+                    _ => rng.uniform(-100.0, 100.0),
+                });
+                let f = Vector3::new(
+                    rng.uniform(-1e6, 1e6),
+                    rng.uniform(-1e6, 1e6),
+                    rng.uniform(-1e8, 1e8),
+                );
+                let u = Vector2::new(rng.uniform(-0.2, 0.2), rng.uniform(2.0, 8.0));
+                check_forced(&m, &x, &u, [3, 4, 5], [0, 1, 5], &m_dim, &f);
+                // The same as the equivalent bis force inside the equations: gX += X/m.
+                let free = m.derivative(0.0, &x, &u).unwrap();
+                let w = Vector6::new(0.0, f.y, 0.0, 0.0, 0.0, 0.0);
+                let forced = m.derivative_forced(0.0, &x, &u, &w).unwrap();
+                let dv = (f.y / mass) / m.mass_prime()[1];
+                assert_relative_eq!(forced[4] - free[4], dv, max_relative = 1e-8);
+            }
+        }
+        // Without the mass: w = 0 is the unforced derivative, anything else is refused.
+        let m = at_depth(f64::INFINITY).unwrap();
+        let n = NOMINAL_SHAFT_SPEED;
+        let x = straight(7.0, n);
+        let u = Vector2::new(0.1, n);
+        assert_eq!(
+            m.derivative_forced(0.0, &x, &u, &Vector6::zeros()).unwrap(),
+            m.derivative(0.0, &x, &u).unwrap()
+        );
+        let w = Vector6::new(1e5, 0.0, 0.0, 0.0, 0.0, 0.0);
+        assert!(matches!(
+            m.derivative_forced(0.0, &x, &u, &w),
+            Err(Error::Unsupported { .. })
+        ));
+        assert_eq!(m.mass(), None);
+        assert!(m.mass_matrix().is_none());
+    }
+
+    #[test]
+    fn mass_is_checked_and_cast() {
+        use crate::model::Cast;
+        let m = at_depth(30.0).unwrap();
+        for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            assert!(m.clone().with_mass(bad).is_err());
+        }
+        assert!(matches!(
+            m.clone().with_mass(-1.0),
+            Err(Error::OutOfRange { name: "mass", .. })
+        ));
+        let m = m.with_mass(2e8).unwrap();
+        let m32: Tanker<f32> = m.cast().unwrap();
+        assert_eq!(m32.mass(), Some(2e8));
+        let none: Tanker<f32> = at_depth(30.0).unwrap().cast().unwrap();
+        assert_eq!(none.mass(), None);
     }
 
     #[test]
