@@ -44,14 +44,32 @@
 //! * Shaft speeds in rad/s (MSS: rpm); the 160 rpm limit is converted once.
 //! * `U = 0` and `n ≤ 0` are typed errors ([`Error::OutOfRange`] naming `U` or `n`), as MSS's
 //!   `error` calls; a non-finite force (for example `u = v_R = 0`) is [`Error::NonFinite`].
+//!
+//! # External force (not in MSS)
+//! [`Model::derivative_forced`] takes `w = [X, Y, Z, K, M, N]` (N, N·m in `{b}` about the CO).
+//! Its `X`, `Y`, `K`, `N` enter Son & Nomoto's prime equations as `X' += X/(½ρU²L²)`,
+//! `Y' += Y/(½ρU²L²)`, `K' += K/(½ρU²L³)`, `N' += N/(½ρU²L³)`, that is, in the order
+//! `ν = [u, v, p, r]`,
+//!
+//! ```text
+//! M Δν̇ = [X, Y, K, N],   M = ½ρL³ [m'₁₁ 0 0 0; 0 m'₂₂ L m'₃₂ L m'₄₂; 0 L m'₃₂ L² m'₃₃ 0; 0 L m'₄₂ 0 L² m'₄₄]
+//! ```
+//!
+//! (kg, kg·m, kg·m²; the prime masses made dimensional with `½ρL³`, `½ρL⁴`, `½ρL⁵`; `m'½ρL³` is
+//! the displaced mass `ρ∇` to the four digits of the source). `ρ` is the [`Environment`]'s water
+//! density; the accelerations without `w` do not depend on it. The heave force `Z` and the
+//! pitch moment `M` have no degree of freedom to act on and are refused
+//! ([`Error::Unsupported`]). [`LinearContainer`] takes `Y`, `K`, `N` through the same inertia
+//! (its surge speed is constant, so `X` is refused too).
 
-use nalgebra::{Matrix3, SVector, Vector3, Vector4};
+use nalgebra::{Matrix3, Matrix4, SVector, Vector3, Vector4, Vector6};
 
 use super::rudder::{RudderServo, positive, sat};
 use crate::Environment;
 use crate::error::{Error, Result, check_finite};
 use crate::model::Model;
-use crate::model::{InputSpec, Quantity, Role, Signature};
+use crate::model::planar::{self, RUDDER_STATE, SHAFT_STATE, SURGE_SWAY_ROLL_YAW, kinematics_4dof};
+use crate::model::{Quantity, Role, Signature};
 use crate::real::{Real, cst, to_f64};
 
 /// Names of the ten states of [`Container`], in order.
@@ -63,38 +81,14 @@ pub const INPUT_NAMES: [&str; 2] = ["delta_c", "n_c"];
 /// `u = [δ_c, n_c]` (rad ±10°, rad/s ±160 rpm).
 pub const SIGNATURE: Signature = Signature::plain(
     "container",
+    &STATES,
     &[
-        Quantity::new("x", "m", Role::North),
-        Quantity::new("y", "m", Role::East),
-        Quantity::new("phi", "rad", Role::Roll),
-        Quantity::new("psi", "rad", Role::Yaw),
-        Quantity::new("u", "m/s", Role::Surge),
-        Quantity::new("v", "m/s", Role::Sway),
-        Quantity::new("p", "rad/s", Role::RollRate),
-        Quantity::new("r", "rad/s", Role::YawRate),
-        Quantity::new("delta", "rad", Role::Rudder),
-        Quantity::new("n", "rad/s", Role::Shaft),
-    ],
-    &[
-        InputSpec::limited(
-            "delta_c",
-            "rad",
-            Role::Rudder,
-            -10.0 * core::f64::consts::PI / 180.0,
-            10.0 * core::f64::consts::PI / 180.0,
-            1,
-        ),
-        InputSpec::limited(
-            "n_c",
-            "rad/s",
-            Role::Shaft,
-            -160.0 * core::f64::consts::PI / 30.0,
-            160.0 * core::f64::consts::PI / 30.0,
-            1,
-        ),
+        planar::rudder_command(10.0, 1),
+        planar::shaft_command("n_c", Role::Shaft, 160.0, 1),
     ],
     4,
 );
+const STATES: [Quantity; 10] = planar::states(&SURGE_SWAY_ROLL_YAW, &[RUDDER_STATE, SHAFT_STATE]);
 /// Names of the nine states of [`LinearContainer`], in order.
 pub const LINEAR_STATE_NAMES: [&str; 9] = ["x", "y", "phi", "psi", "u", "v", "p", "r", "delta"];
 /// Name of the input of [`LinearContainer`]: the rudder command (rad).
@@ -104,27 +98,11 @@ pub const LINEAR_INPUT_NAMES: [&str; 1] = ["delta_c"];
 /// `u = [δ_c]` (rad ±10°).
 pub const LINEAR_SIGNATURE: Signature = Signature::plain(
     "linear_container",
-    &[
-        Quantity::new("x", "m", Role::North),
-        Quantity::new("y", "m", Role::East),
-        Quantity::new("phi", "rad", Role::Roll),
-        Quantity::new("psi", "rad", Role::Yaw),
-        Quantity::new("u", "m/s", Role::Surge),
-        Quantity::new("v", "m/s", Role::Sway),
-        Quantity::new("p", "rad/s", Role::RollRate),
-        Quantity::new("r", "rad/s", Role::YawRate),
-        Quantity::new("delta", "rad", Role::Rudder),
-    ],
-    &[InputSpec::limited(
-        "delta_c",
-        "rad",
-        Role::Rudder,
-        -10.0 * core::f64::consts::PI / 180.0,
-        10.0 * core::f64::consts::PI / 180.0,
-        1,
-    )],
+    &LINEAR_STATES,
+    &[planar::rudder_command(10.0, 1)],
     4,
 );
+const LINEAR_STATES: [Quantity; 9] = planar::states(&SURGE_SWAY_ROLL_YAW, &[RUDDER_STATE]);
 /// The ship length `L` = 175 m (container.m).
 pub const LENGTH: f64 = 175.0;
 /// The MSS default service speed of the linear model, `U₀` = 7 m/s (Lcontainer.m).
@@ -209,6 +187,9 @@ pub struct Container<T: Real = f64> {
     /// `2 g ∇ GM / L³` (the roll restoring `W' GM'` times `U²`).
     restoring: T,
     k: Coefficients<T>,
+    /// The inverse of the dimensional inertia `M` (order `[u, v, p, r]`, module documentation)
+    /// for an external force.
+    m_dim_inv: Matrix4<T>,
 }
 
 impl<T: Real> Container<T> {
@@ -288,7 +269,7 @@ impl<T: Real> Container<T> {
             f_n: c(6.13) * lambda / (lambda + c(2.25)) * a_r / (length * length),
             d: c(6.533),
         };
-        Ok(Self {
+        Self {
             env,
             length,
             inv_length: T::one() / length,
@@ -304,7 +285,42 @@ impl<T: Real> Container<T> {
             inv_m_sry,
             restoring,
             k,
-        })
+            m_dim_inv: Matrix4::zeros(),
+        }
+        .with_inertia_inverse()
+    }
+
+    fn with_inertia_inverse(mut self) -> Result<Self> {
+        self.m_dim_inv = planar::inertia_inverse(self.mass_matrix())?;
+        Ok(self)
+    }
+
+    /// The dimensional inertia `M` (kg, kg·m, kg·m²) in the order `[u, v, p, r]`: the prime
+    /// masses `[m'₁₁ 0 0 0; 0 m'₂₂ m'₃₂ m'₄₂; 0 m'₃₂ m'₃₃ 0; 0 m'₄₂ 0 m'₄₄]` made dimensional
+    /// with `½ρL³`, `½ρL⁴`, `½ρL⁵` (module documentation); `M Δν̇ = [X, Y, K, N]` for an external
+    /// force.
+    pub fn mass_matrix(&self) -> Matrix4<T> {
+        let (s, z) = (&self.m_sry, T::zero());
+        let m_prime = Matrix4::new(
+            self.m_prime[0],
+            z,
+            z,
+            z,
+            z,
+            s[(0, 0)],
+            s[(0, 1)],
+            s[(0, 2)],
+            z,
+            s[(1, 0)],
+            s[(1, 1)],
+            s[(1, 2)],
+            z,
+            s[(2, 0)],
+            s[(2, 1)],
+            s[(2, 2)],
+        );
+        let angular = [false, false, true, true];
+        planar::prime_mass_dimensional(&m_prime, self.env.water_density, self.length, angular)
     }
 
     /// The environment (only its gravity is used).
@@ -317,20 +333,11 @@ impl<T: Real> Container<T> {
         self.length
     }
 
-    /// The rudder servo: 10°, 5°/s, `T_δ` = 1 s (container.m).
-    pub fn rudder(&self) -> &RudderServo<T> {
-        &self.rudder
-    }
-
-    /// The maximum rudder angle `δ_max` = 10° (rad).
-    pub fn max_rudder_angle(&self) -> T {
-        self.rudder.max_angle
-    }
-
-    /// The maximum rudder rate `δ̇_max` = 5°/s (rad/s).
-    pub fn max_rudder_rate(&self) -> T {
-        self.rudder.max_rate
-    }
+    planar::rudder_accessors!(
+        "The rudder servo: 10°, 5°/s, `T_δ` = 1 s (container.m).",
+        "10°",
+        "5°/s"
+    );
 
     /// The shaft speed limit `n_max` = 160 rpm (rad/s).
     pub fn max_shaft_speed(&self) -> T {
@@ -350,7 +357,7 @@ impl<T: Real> Container<T> {
 
     /// The speed `U = √(u² + v²)` (m/s) of the state `x`.
     pub fn speed(&self, x: &SVector<T, 10>) -> T {
-        (x[4] * x[4] + x[5] * x[5]).sqrt()
+        planar::speed(x[4], x[5])
     }
 
     /// The shaft acceleration `ṅ = (sat(n_c, n_max) − n)/T_m` (rad/s²), `T_m = 5.65/n_rps` s for
@@ -456,14 +463,6 @@ impl<T: Real> Container<T> {
     }
 }
 
-/// 4-DOF kinematics `[ẋ, ẏ, φ̇, ψ̇]` at `θ = 0`, `q = 0`: `ẋ = u cos ψ − v cos φ sin ψ`,
-/// `ẏ = u sin ψ + v cos φ cos ψ`, `φ̇ = p`, `ψ̇ = r cos φ` (m/s, rad/s).
-pub(crate) fn kinematics_4dof<T: Real>(phi: T, psi: T, u: T, v: T, p: T, r: T) -> Vector4<T> {
-    let (sp, cp) = psi.sin_cos();
-    let cphi = phi.cos();
-    Vector4::new(u * cp - v * cphi * sp, u * sp + v * cphi * cp, p, r * cphi)
-}
-
 impl<T: Real> Model<T, 10, 2> for Container<T> {
     fn signature(&self) -> Signature {
         SIGNATURE
@@ -493,6 +492,25 @@ impl<T: Real> Model<T, 10, 2> for Container<T> {
         ]))
     }
 
+    /// `ẋ` under the external force `w`: `[u̇, v̇, ṗ, ṙ]` gain `M⁻¹ [X, Y, K, N]` (module
+    /// documentation).
+    ///
+    /// # Errors
+    /// As [`Model::derivative`]; [`Error::Unsupported`] for a non-zero `Z` or `M`;
+    /// [`Error::NonFinite`] for a non-finite `X`, `Y`, `K` or `N`.
+    fn derivative_forced(
+        &self,
+        t: T,
+        x: &SVector<T, 10>,
+        u: &SVector<T, 2>,
+        w: &Vector6<T>,
+    ) -> Result<SVector<T, 10>> {
+        let f = planar::roll_plane_force(w)?;
+        let mut xdot = self.derivative(t, x, u)?;
+        planar::add_acceleration(&mut xdot, [4, 5, 6, 7], &self.m_dim_inv, &f)?;
+        Ok(xdot)
+    }
+
     fn position_rate(
         &self,
         _t: T,
@@ -500,10 +518,7 @@ impl<T: Real> Model<T, 10, 2> for Container<T> {
         _u: &SVector<T, 2>,
     ) -> Result<SVector<T, 10>> {
         check_finite("x", x.iter())?;
-        let e = kinematics_4dof(x[2], x[3], x[4], x[5], x[6], x[7]);
-        let mut d = SVector::<T, 10>::zeros();
-        d.fixed_rows_mut::<4>(0).copy_from(&e);
-        Ok(d)
+        Ok(planar::position_rate_4dof(x))
     }
 
     fn position_len(&self) -> usize {
@@ -527,6 +542,17 @@ impl<T: Real> Model<T, 10, 2> for Container<T> {
 /// MSS `Lcontainer(x, ui, U0)` has `x_MSS = [u, v, r, x, y, ψ, p, φ, δ]`, ignores `x_MSS(1)` and
 /// uses `U₀` in the position kinematics; here the kinematics use the state `u`, which equals
 /// `U₀` when the model is used where it is valid (start the state with `u = U₀`).
+///
+/// **External force** (not in MSS). The states `v`, `p`, `r`, `φ`, `ψ` are the total values,
+/// equal to their perturbations from the straight-run trim (`v = p = r = φ = 0`), and `u` is held
+/// at its initial value. Multiplying the equation by `T⁻¹` gives
+/// `M' [v̇, L ṙ, L ṗ]ᵀ = (U²/L) [Y', N', K']ᵀ`, Son & Nomoto's prime equations linearised, so
+/// an external `[Y, K, N]` of `w = [X, Y, Z, K, M, N]` enters as in [`Container`]:
+/// `M Δ[v̇, ṙ, ṗ] = [Y, N, K]` with `M = ½ρL³ [m'_vv L m'_vr L m'_vp; L m'_rv L² m'_rr L m'_rp;
+/// L m'_pv L m'_pr L² m'_pp]` (kg, kg·m, kg·m²), the dimensional inertia of the nonlinear model
+/// to the digits of Lcontainer.m. The density is `ρ = 1025 kg/m³` unless set with
+/// [`LinearContainer::with_water_density`]; the accelerations without `w` do not depend on it.
+/// `X` (the surge speed is constant), `Z` and `M` are refused ([`Error::Unsupported`]).
 ///
 /// # Example
 /// ```
@@ -555,6 +581,10 @@ pub struct LinearContainer<T: Real = f64> {
     n_prime: Matrix3<T>,
     g_prime: Matrix3<T>,
     b_prime: Vector3<T>,
+    /// Water density `ρ` (kg/m³) and the inverse of the dimensional inertia (order `[v, r, p]`)
+    /// for an external force.
+    rho: T,
+    m_dim_inv: Matrix3<T>,
 }
 
 impl<T: Real> LinearContainer<T> {
@@ -602,7 +632,7 @@ impl<T: Real> LinearContainer<T> {
         let m_inv = (t * m_prime * t_inv)
             .try_inverse()
             .ok_or(Error::NotPositiveDefinite { name: "M" })?;
-        Ok(Self {
+        let mut ship = Self {
             u0,
             length,
             rudder: RudderServo {
@@ -617,7 +647,24 @@ impl<T: Real> LinearContainer<T> {
             n_prime,
             g_prime,
             b_prime,
-        })
+            rho: planar::default_water_density(),
+            m_dim_inv: Matrix3::zeros(),
+        };
+        ship.m_dim_inv = ship.dimensional_inertia_inverse()?;
+        Ok(ship)
+    }
+
+    planar::water_density_builder!("linear container ship");
+
+    /// The dimensional inertia `M = ½ρL³ [m'_vv L m'_vr L m'_vp; L m'_rv L² m'_rr L m'_rp;
+    /// L m'_pv L m'_pr L² m'_pp]` (kg, kg·m, kg·m²) in the order `[v, r, p]`:
+    /// `M Δ[v̇, ṙ, ṗ] = [Y, N, K]` for an external force.
+    pub fn mass_matrix(&self) -> Matrix3<T> {
+        planar::prime_mass_dimensional(&self.m_prime, self.rho, self.length, [false, true, true])
+    }
+
+    fn dimensional_inertia_inverse(&self) -> Result<Matrix3<T>> {
+        planar::inertia_inverse(self.mass_matrix())
     }
 
     /// The service speed `U₀` (m/s).
@@ -692,11 +739,33 @@ impl<T: Real> Model<T, 9, 1> for LinearContainer<T> {
         Ok(d)
     }
 
+    /// `ẋ` under the external force `w`: `[v̇, ṙ, ṗ]` gain `M⁻¹ [Y, N, K]`
+    /// ([`LinearContainer`]).
+    ///
+    /// # Errors
+    /// As [`Model::derivative`]; [`Error::Unsupported`] for a non-zero `X`, `Z` or `M`;
+    /// [`Error::NonFinite`] for a non-finite `Y`, `K` or `N`.
+    fn derivative_forced(
+        &self,
+        t: T,
+        x: &SVector<T, 9>,
+        u: &SVector<T, 1>,
+        w: &Vector6<T>,
+    ) -> Result<SVector<T, 9>> {
+        let f = planar::roll_plane_force(w)?;
+        if f[0] != T::zero() {
+            return Err(Error::Unsupported {
+                what: "a surge force (w[0] non-zero) on the linear container ship (constant surge speed)",
+            });
+        }
+        let mut xdot = self.derivative(t, x, u)?;
+        let f = Vector3::new(f[1], f[3], f[2]); // [Y, N, K]
+        planar::add_acceleration(&mut xdot, [5, 7, 6], &self.m_dim_inv, &f)?;
+        Ok(xdot)
+    }
+
     fn position_rate(&self, _t: T, x: &SVector<T, 9>, _u: &SVector<T, 1>) -> Result<SVector<T, 9>> {
-        let e = kinematics_4dof(x[2], x[3], x[4], x[5], x[6], x[7]);
-        let mut d = SVector::<T, 9>::zeros();
-        d.fixed_rows_mut::<4>(0).copy_from(&e);
-        Ok(d)
+        Ok(planar::position_rate_4dof(x))
     }
 
     fn position_len(&self) -> usize {
@@ -704,7 +773,7 @@ impl<T: Real> Model<T, 9, 1> for LinearContainer<T> {
     }
 }
 
-/// The container ship on another scalar: [`Container::new`] in the cast environment (the model has no other parameters and no current: `E = 0`).
+/// The container ship on another scalar: [`Container::new`] in the cast environment (its density and gravity; the model has no other parameters and no current: `E = 0`).
 impl<T: Real> crate::model::Cast for Container<T> {
     type On<S: Real> = Container<S>;
 
@@ -713,12 +782,14 @@ impl<T: Real> crate::model::Cast for Container<T> {
     }
 }
 
-/// The linear container ship on another scalar: [`LinearContainer::new`] at the cast nominal speed `U₀` (m/s); no current (`E = 0`).
+/// The linear container ship on another scalar: [`LinearContainer::new`] at the cast nominal
+/// speed `U₀` (m/s) with the cast water density (kg/m³); no current (`E = 0`).
 impl<T: Real> crate::model::Cast for LinearContainer<T> {
     type On<S: Real> = LinearContainer<S>;
 
     fn cast<S: Real>(&self) -> Result<LinearContainer<S>> {
-        LinearContainer::new(crate::model::recast(self.nominal_speed()))
+        use crate::model::recast;
+        LinearContainer::new(recast(self.u0))?.with_water_density(recast(self.rho))
     }
 }
 
@@ -886,6 +957,118 @@ mod tests {
                 .unwrap()
                 .iter()
                 .all(|v| v.is_finite())
+        );
+    }
+
+    #[test]
+    fn external_force_through_the_dimensional_prime_inertia() {
+        use crate::model::planar::testing::check_forced;
+        use crate::model::testing::Rng;
+        let mut rng = Rng::new(0xc0e);
+        let (l, rho) = (LENGTH, 1014.0);
+        let m = Container::new(Environment {
+            water_density: rho,
+            ..Default::default()
+        })
+        .unwrap();
+        // M by hand from container.m's prime masses (order u, v, p, r).
+        let k = 0.5 * rho * l * l * l;
+        let (mp, mx, my) = (0.00792, 0.000238, 0.007049);
+        let (m32, m42) = (-my * 0.0313, my * 0.05);
+        let mut m_dim = Matrix4::zeros();
+        m_dim[(0, 0)] = k * (mp + mx);
+        m_dim[(1, 1)] = k * (mp + my);
+        m_dim[(1, 2)] = k * l * m32;
+        m_dim[(2, 1)] = k * l * m32;
+        m_dim[(1, 3)] = k * l * m42;
+        m_dim[(3, 1)] = k * l * m42;
+        m_dim[(2, 2)] = k * l * l * (0.0000176 + 0.0000034);
+        m_dim[(3, 3)] = k * l * l * (0.000456 + 0.000419);
+        assert_relative_eq!(m.mass_matrix(), m_dim, max_relative = 1e-12);
+        // The prime mass made dimensional is the displaced mass ρ∇, ∇ = 21 222 m³.
+        assert_relative_eq!(k * mp, rho * 21222.0, max_relative = 1e-4);
+        let lin = LinearContainer::new(7.0)
+            .unwrap()
+            .with_water_density(rho)
+            .unwrap();
+        for _ in 0..20 {
+            let mut x = straight(rng.uniform(4.0, 9.0), rng.uniform(4.0, 10.0));
+            for (i, a) in [
+                (2, 0.05),
+                (3, 3.0),
+                (5, 0.5),
+                (6, 0.01),
+                (7, 0.01),
+                (8, 0.1),
+            ] {
+                x[i] = rng.uniform(-a, a);
+            }
+            let u = Vector2::new(rng.uniform(-0.2, 0.2), rng.uniform(4.0, 10.0));
+            let f = Vector4::new(
+                rng.uniform(-1e5, 1e5),
+                rng.uniform(-1e5, 1e5),
+                rng.uniform(-1e6, 1e6),
+                rng.uniform(-1e7, 1e7),
+            );
+            check_forced(&m, &x, &u, [4, 5, 6, 7], [0, 1, 3, 5], &m_dim, &f);
+            // The same as the equivalent prime force inside the equations: Y' += Y/(½ρU²L²).
+            let uu = m.speed(&x);
+            let free = m.derivative(0.0, &x, &u).unwrap();
+            let w = Vector6::new(0.0, f.y, 0.0, 0.0, 0.0, 0.0);
+            let forced = m.derivative_forced(0.0, &x, &u, &w).unwrap();
+            let y_prime = f.y / (0.5 * rho * uu * uu * l * l);
+            let s = m.mass_matrix_prime().try_inverse().unwrap() * Vector3::new(y_prime, 0.0, 0.0);
+            let scale = uu * uu / l;
+            assert_relative_eq!(forced[5] - free[5], s[0] * scale, max_relative = 1e-8);
+            assert_relative_eq!(forced[6] - free[6], s[1] * scale / l, max_relative = 1e-8);
+            // The linear model: the same inertia in the order [v, r, p] (Lcontainer.m's M' is
+            // container.m's to its four digits).
+            let perm = [1, 3, 2];
+            let m_lin = Matrix3::from_fn(|i, j| m_dim[(perm[i], perm[j])]);
+            assert_relative_eq!(lin.mass_matrix(), m_lin, max_relative = 2e-3);
+            let mut xl = SVector::<f64, 9>::zeros();
+            xl.fixed_rows_mut::<9>(0).copy_from(&x.fixed_rows::<9>(0));
+            let fl = Vector3::new(f.y, f.w, f.z);
+            let m_lin = lin.mass_matrix();
+            check_forced(
+                &lin,
+                &xl,
+                &Vector1::new(u.x),
+                [5, 7, 6],
+                [1, 5, 3],
+                &m_lin,
+                &fl,
+            );
+        }
+        // The unforced derivatives do not depend on ρ.
+        let x = straight(7.0, 8.0);
+        let a = ship().derivative(0.0, &x, &Vector2::new(0.1, 8.0)).unwrap();
+        let b = m.derivative(0.0, &x, &Vector2::new(0.1, 8.0)).unwrap();
+        assert_eq!(a, b);
+    }
+
+    #[test]
+    fn linear_model_water_density_is_checked_and_cast() {
+        use crate::model::Cast;
+        let l = LinearContainer::new(7.0).unwrap();
+        assert_eq!(l.water_density(), 1025.0);
+        for rho in [0.0, -1.0, f64::NAN, 1e6] {
+            assert!(l.clone().with_water_density(rho).is_err());
+        }
+        assert!(matches!(
+            l.clone().with_water_density(f64::NAN),
+            Err(Error::NonFinite { name: "rho" })
+        ));
+        let l = l.with_water_density(1000.0).unwrap();
+        let l32: LinearContainer<f32> = l.cast().unwrap();
+        assert_eq!(l32.water_density(), 1000.0);
+        let unforced = LinearContainer::new(7.0).unwrap();
+        let mut x = SVector::<f64, 9>::zeros();
+        x[4] = 7.0;
+        x[5] = 0.3;
+        assert_eq!(
+            l.derivative(0.0, &x, &Vector1::new(0.1)).unwrap(),
+            unforced.derivative(0.0, &x, &Vector1::new(0.1)).unwrap()
         );
     }
 

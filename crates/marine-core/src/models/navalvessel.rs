@@ -43,14 +43,21 @@
 //! * **Position** `x, y` is part of the state (MSS's model has none).
 //! * ρ and g come from the [`Environment`] (MSS hard-codes ρ = 1014 kg/m³; build with
 //!   `water_density: 1014.0` to reproduce MSS).
+//!
+//! ## External force
+//! The model is dimensional, so the components `[X, Y, K, N]` of an external generalised force
+//! `w = [X, Y, Z, K, M, N]` (N, N·m in `{b}` about the CO) of [`Model::derivative_forced`] add
+//! to `τ_e`, as MSS's `Xe`, `Ye`, `Ke`, `Ne`: `M Δν̇ = [X, Y, K, N]`. The heave force `Z` and the
+//! pitch moment `M` have no degree of freedom to act on and are refused
+//! ([`Error::Unsupported`]).
 
-use nalgebra::{Matrix4, SVector, Vector4};
+use nalgebra::{Matrix4, SVector, Vector4, Vector6};
 
-use super::container::kinematics_4dof;
 use crate::Environment;
 use crate::error::{Error, Result, check_finite};
 use crate::model::Model;
-use crate::model::{InputSpec, Quantity, Role, Signature};
+use crate::model::planar::{self, kinematics_4dof};
+use crate::model::{InputSpec, Role, Signature};
 use crate::real::{Real, cst};
 
 /// Names of the eight states `[x, y, φ, ψ, u, v, p, r]`, in order.
@@ -61,16 +68,7 @@ pub const INPUT_NAMES: [&str; 4] = ["X", "Y", "K", "N"];
 /// Names, units and roles of the naval vessel: `x = [x, y, φ, ψ, u, v, p, r]`, `u = [X, Y, K, N]` (N, N·m).
 pub const SIGNATURE: Signature = Signature::plain(
     "navalvessel",
-    &[
-        Quantity::new("x", "m", Role::North),
-        Quantity::new("y", "m", Role::East),
-        Quantity::new("phi", "rad", Role::Roll),
-        Quantity::new("psi", "rad", Role::Yaw),
-        Quantity::new("u", "m/s", Role::Surge),
-        Quantity::new("v", "m/s", Role::Sway),
-        Quantity::new("p", "rad/s", Role::RollRate),
-        Quantity::new("r", "rad/s", Role::YawRate),
-    ],
+    &planar::SURGE_SWAY_ROLL_YAW,
     &[
         InputSpec::free("X", "N", Role::Force(0)),
         InputSpec::free("Y", "N", Role::Force(1)),
@@ -232,7 +230,7 @@ impl<T: Real> NavalVessel<T> {
 
     /// The speed `U = √(u² + v²)` (m/s) of the state `x`.
     pub fn speed(&self, x: &SVector<T, 8>) -> T {
-        (x[4] * x[4] + x[5] * x[5]).sqrt()
+        planar::speed(x[4], x[5])
     }
 
     /// The acceleration `[u̇, v̇, ṗ, ṙ]` (m/s², m/s², rad/s², rad/s²) for `ν = [u, v, p, r]`, the
@@ -321,12 +319,30 @@ impl<T: Real> Model<T, 8, 4> for NavalVessel<T> {
         ]))
     }
 
+    /// `ẋ` under the external force `w`: `[X, Y, K, N]` add to `τ_e` (module documentation).
+    ///
+    /// # Errors
+    /// As [`Model::derivative`]; [`Error::Unsupported`] for a non-zero `Z` or `M`;
+    /// [`Error::NonFinite`] for a non-finite `X`, `Y`, `K` or `N`.
+    fn derivative_forced(
+        &self,
+        t: T,
+        x: &SVector<T, 8>,
+        u: &SVector<T, 4>,
+        w: &Vector6<T>,
+    ) -> Result<SVector<T, 8>> {
+        let f = planar::roll_plane_force(w)?;
+        check_finite("w", f.iter())?;
+        if planar::is_zero(&f) {
+            self.derivative(t, x, u)
+        } else {
+            self.derivative(t, x, &(u + f))
+        }
+    }
+
     fn position_rate(&self, _t: T, x: &SVector<T, 8>, _u: &SVector<T, 4>) -> Result<SVector<T, 8>> {
         check_finite("x", x.iter())?;
-        let e = kinematics_4dof(x[2], x[3], x[4], x[5], x[6], x[7]);
-        let mut d = SVector::<T, 8>::zeros();
-        d.fixed_rows_mut::<4>(0).copy_from(&e);
-        Ok(d)
+        Ok(planar::position_rate_4dof(x))
     }
 
     fn position_len(&self) -> usize {
@@ -399,6 +415,53 @@ mod tests {
         );
         let x = SVector::<f64, 8>::from([0.0, 0.0, 0.0, 0.0, 8.0, f64::NAN, 0.0, 0.0]);
         assert!(m.derivative(0.0, &x, &Vector4::zeros()).is_err());
+    }
+
+    #[test]
+    fn external_force_adds_to_the_external_input() {
+        use crate::model::planar::testing::check_forced;
+        use crate::model::testing::Rng;
+        let mut rng = Rng::new(0x4a7a1);
+        let m = ship();
+        // M by hand from navalvessel.m (order u, v, p, r).
+        let mass = 357.0 * 1025.0;
+        let (xg, zg) = (-3.38, -(3.36 - 2.3));
+        let m_dim = Matrix4::new(
+            mass + 17400.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            mass + 393000.0,
+            -(mass * zg - 296000.0),
+            mass * xg + 1400000.0,
+            0.0,
+            -(mass * zg + 296000.0),
+            2.3763e6 + 774000.0,
+            0.0,
+            0.0,
+            mass * xg - 538000.0,
+            0.0,
+            47.934e6 + 38.7e6,
+        );
+        assert_relative_eq!(*m.mass_matrix(), m_dim, max_relative = 1e-14);
+        for _ in 0..20 {
+            let x = SVector::<f64, 8>::from_fn(|i, _| match i {
+                2 => rng.uniform(-0.2, 0.2),
+                4 => rng.uniform(2.0, 10.0),
+                5 => rng.uniform(-1.0, 1.0),
+                6 | 7 => rng.uniform(-0.05, 0.05),
+                _ => rng.uniform(-100.0, 100.0),
+            });
+            let tau = Vector4::from_fn(|_, _| rng.uniform(-1e4, 1e4));
+            let f = Vector4::from_fn(|i, _| rng.uniform(-1e4, 1e4) * if i < 2 { 1.0 } else { 1e2 });
+            check_forced(&m, &x, &tau, [4, 5, 6, 7], [0, 1, 3, 5], &m_dim, &f);
+            let w = Vector6::new(f[0], f[1], 0.0, f[2], 0.0, f[3]);
+            assert_eq!(
+                m.derivative_forced(0.0, &x, &tau, &w).unwrap(),
+                m.derivative(0.0, &x, &(tau + f)).unwrap()
+            );
+        }
     }
 
     #[test]
