@@ -226,10 +226,27 @@ pub(crate) const SURGE_SWAY_ROLL_YAW: [Quantity; 8] = [
     Quantity::new("r", "rad/s", Role::YawRate),
 ];
 
+/// The yaw moment `N` (N·m) of `w = [X, Y, Z, K, M, N]`, for a constant-speed heading model.
+///
+/// # Errors
+/// [`Error::Unsupported`] when `X`, `Y`, `Z`, `K` or `M` is non-zero (or NaN).
+pub(crate) fn yaw_moment<T: Real>(w: &Vector6<T>) -> Result<T> {
+    if w.iter().take(5).all(|v| *v == T::zero()) {
+        Ok(w[5])
+    } else {
+        Err(Error::Unsupported {
+            what: "a force or a roll or pitch moment (w[0..5] non-zero) on a constant-speed heading model",
+        })
+    }
+}
+
 /// The rudder-angle state `δ` (rad).
 pub(crate) const RUDDER_STATE: Quantity = Quantity::new("delta", "rad", Role::Rudder);
 /// The shaft-speed state `n` (rad/s).
 pub(crate) const SHAFT_STATE: Quantity = Quantity::new("n", "rad/s", Role::Shaft);
+
+/// The states `[x, y, ψ, u, v, r, δ]` of a surge–sway–yaw ship with a rudder servo.
+pub(crate) const SURGE_SWAY_YAW_RUDDER: [Quantity; 7] = states(&SURGE_SWAY_YAW, &[RUDDER_STATE]);
 
 /// `head` followed by `tail`, as a constant array of `N = head.len() + tail.len()` states
 /// (a mismatch fails to compile).
@@ -283,7 +300,8 @@ pub(crate) const fn shaft_command(
 }
 
 /// The accessors of a ship's rudder servo (field `rudder: RudderServo<T>`): `rudder()`,
-/// `max_rudder_angle()` and `max_rudder_rate()`, documented with the limits and their source.
+/// `max_rudder_angle()` and `max_rudder_rate()`, documented with the servo's doc and the limits
+/// (`" = 40°"`, `" = 5°/s"`, or `""`).
 macro_rules! rudder_accessors {
     ($servo_doc:expr, $angle:literal, $rate:literal) => {
         #[doc = $servo_doc]
@@ -291,12 +309,12 @@ macro_rules! rudder_accessors {
             &self.rudder
         }
 
-        #[doc = concat!("The maximum rudder angle `δ_max` = ", $angle, " (rad).")]
+        #[doc = concat!("The maximum rudder angle `δ_max`", $angle, " (rad).")]
         pub fn max_rudder_angle(&self) -> T {
             self.rudder.max_angle
         }
 
-        #[doc = concat!("The maximum rudder rate `δ̇_max` = ", $rate, " (rad/s).")]
+        #[doc = concat!("The maximum rudder rate `δ̇_max`", $rate, " (rad/s).")]
         pub fn max_rudder_rate(&self) -> T {
             self.rudder.max_rate
         }

@@ -335,8 +335,8 @@ impl<T: Real> Container<T> {
 
     planar::rudder_accessors!(
         "The rudder servo: 10°, 5°/s, `T_δ` = 1 s (container.m).",
-        "10°",
-        "5°/s"
+        " = 10°",
+        " = 5°/s"
     );
 
     /// The shaft speed limit `n_max` = 160 rpm (rad/s).

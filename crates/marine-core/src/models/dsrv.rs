@@ -21,11 +21,31 @@
 //! * **State order.** `x = [x, z, θ, w, q]` (`[η; ν]`, position first; MSS: `[w, q, x, z, θ]`).
 //! * The cruise speed is a constructor argument (default MSS's 4.11 m/s); the coefficients are
 //!   not rescaled with it.
+//!
+//! ## External force (not in MSS)
+//! Because the model's left-hand side has its scales set to one, a force in newtons has no
+//! place in it as it stands. [`Model::derivative_forced`] takes the heave force `Z` (N) and the
+//! pitch moment `M` (N·m) of `w = [X, Y, Z, K, M, N]` through the vehicle's **dimensional**
+//! inertia in Healey's prime system (`m = ½ρL³ m′`, `Z_ẇ = ½ρL³ Z′_ẇ`, `Z_q̇ = ½ρL⁴ Z′_q̇`,
+//! `M_ẇ = ½ρL⁴ M′_ẇ`, `I_y = ½ρL⁵ I′_y`, `M_q̇ = ½ρL⁵ M′_q̇`), the inertia of the left-hand side
+//! above made dimensional:
+//!
+//! ```text
+//! M Δ[ẇ, q̇] = [Z, M],   M = ½ρL³ [m′ − Z′_ẇ, −L Z′_q̇; −L M′_ẇ, L² (I′_y − M′_q̇)]
+//! ```
+//!
+//! (kg, kg·m, kg·m²) with `L = 5.0 m` (DSRV.m's normalisation length, [`LENGTH`]) and
+//! `ρ = 1025 kg/m³` unless set with [`Dsrv::with_water_density`]: `m ≈ 2.33 t`. This is an
+//! assumption of this crate (MSS has no external force), consistent with the model's own
+//! left-hand side up to its missing scales. The model has no surge, sway, roll or yaw
+//! dynamics, so `X`, `Y`, `K` and `N` are refused ([`Error::Unsupported`]); the accelerations
+//! without `w` do not depend on `ρ`.
 
-use nalgebra::{Matrix2, SVector, Vector1};
+use nalgebra::{Matrix2, SVector, Vector1, Vector6};
 
 use crate::error::{Error, Result, check_finite};
 use crate::model::Model;
+use crate::model::planar;
 use crate::model::{InputSpec, Quantity, Role, Signature};
 use crate::real::{Real, cst, to_f64};
 
@@ -54,6 +74,9 @@ pub const SIGNATURE: Signature = Signature::plain(
     )],
     3,
 );
+
+/// The normalisation length `L = 5.0 m` of DSRV.m (the vehicle's length).
+pub const LENGTH: f64 = 5.0;
 
 /// The DSRV pitch-plane model (Healey 1992; MSS `DSRV`), `Model<T, 5, 1>`.
 ///
@@ -90,6 +113,10 @@ pub struct Dsrv<T: Real = f64> {
     m_theta_u2: T,
     /// Stern-plane limit 30° (rad).
     delta_max: T,
+    /// Water density `ρ` (kg/m³) and the inverse of the dimensional inertia (module
+    /// documentation) for an external force.
+    rho: T,
+    m_dim_inv: Matrix2<T>,
 }
 
 impl<T: Real> Default for Dsrv<T> {
@@ -127,7 +154,7 @@ impl<T: Real> Dsrv<T> {
         let m = Matrix2::new(m11, m12, m21, m22);
         let det = m11 * m22 - m12 * m21;
         let m_inv = Matrix2::new(m22, -m12, -m21, m11) / det;
-        Self {
+        let mut dsrv = Self {
             u0,
             m,
             m_inv,
@@ -139,7 +166,32 @@ impl<T: Real> Dsrv<T> {
             m_delta: c(-0.012797),
             m_theta_u2: c(-0.156276),
             delta_max: c(30.0) * T::pi() / c(180.0),
-        }
+            rho: planar::default_water_density(),
+            m_dim_inv: Matrix2::zeros(),
+        };
+        dsrv.m_dim_inv = dsrv.closed_form_inertia_inverse();
+        dsrv
+    }
+
+    planar::water_density_builder!("DSRV");
+
+    /// The dimensional inertia `M = ½ρL³ [m′ − Z′_ẇ, −L Z′_q̇; −L M′_ẇ, L² (I′_y − M′_q̇)]`
+    /// (kg, kg·m, kg·m²) with `L` = [`LENGTH`]: `M Δ[ẇ, q̇] = [Z, M]` for an external force
+    /// (module documentation).
+    pub fn dimensional_mass_matrix(&self) -> Matrix2<T> {
+        planar::prime_mass_dimensional(&self.m, self.rho, cst(LENGTH), [false, true])
+    }
+
+    /// The inverse of [`Dsrv::dimensional_mass_matrix`] by Cramer's rule (its determinant is
+    /// `(½ρL³)² L²` times the constant 2.376·10⁻⁴ of the model, never zero for `ρ > 0`).
+    fn closed_form_inertia_inverse(&self) -> Matrix2<T> {
+        let m = self.dimensional_mass_matrix();
+        let det = m[(0, 0)] * m[(1, 1)] - m[(0, 1)] * m[(1, 0)];
+        Matrix2::new(m[(1, 1)], -m[(0, 1)], -m[(1, 0)], m[(0, 0)]) / det
+    }
+
+    fn dimensional_inertia_inverse(&self) -> Result<Matrix2<T>> {
+        Ok(self.closed_form_inertia_inverse())
     }
 
     /// The cruise speed `U₀` (m/s).
@@ -198,17 +250,38 @@ impl<T: Real> Model<T, 5, 1> for Dsrv<T> {
         ]))
     }
 
+    /// `ẋ` under the external force `w`: `[ẇ, q̇]` gain `M⁻¹ [Z, M]` with the dimensional
+    /// inertia of the module documentation.
+    ///
+    /// # Errors
+    /// As [`Model::derivative`]; [`Error::Unsupported`] for a non-zero `X`, `Y`, `K` or `N`;
+    /// [`Error::NonFinite`] for a non-finite `Z` or `M`.
+    fn derivative_forced(
+        &self,
+        t: T,
+        x: &SVector<T, 5>,
+        u: &Vector1<T>,
+        w: &Vector6<T>,
+    ) -> Result<SVector<T, 5>> {
+        let f = planar::vertical_plane_force(w)?;
+        let mut xdot = self.derivative(t, x, u)?;
+        planar::add_acceleration(&mut xdot, [3, 4], &self.m_dim_inv, &f)?;
+        Ok(xdot)
+    }
+
     fn position_len(&self) -> usize {
         3
     }
 }
 
-/// The DSRV on another scalar: [`Dsrv::new`] at the cast cruise speed `U₀` (m/s); no current (`E = 0`).
+/// The DSRV on another scalar: [`Dsrv::new`] at the cast cruise speed `U₀` (m/s) with the cast
+/// water density (kg/m³); no current (`E = 0`).
 impl<T: Real> crate::model::Cast for Dsrv<T> {
     type On<S: Real> = Dsrv<S>;
 
     fn cast<S: Real>(&self) -> Result<Dsrv<S>> {
-        Dsrv::new(crate::model::recast(self.u0))
+        use crate::model::recast;
+        Dsrv::new(recast(self.u0))?.with_water_density(recast(self.rho))
     }
 }
 
@@ -260,6 +333,64 @@ mod tests {
             x[2].abs() < 1e-3 && x[3].abs() < 1e-3 && x[4].abs() < 1e-3,
             "{x}"
         );
+    }
+
+    #[test]
+    fn external_force_through_the_dimensional_inertia() {
+        use crate::model::planar::testing::check_forced;
+        use crate::model::testing::Rng;
+        let mut rng = Rng::new(0xd5);
+        for rho in [1025.0, 1000.0] {
+            let m = Dsrv::default().with_water_density(rho).unwrap();
+            // ½ρL³ [m′ − Z′_ẇ, −L Z′_q̇; −L M′_ẇ, L² (I′_y − M′_q̇)] by hand from DSRV.m.
+            let (l, k) = (5.0, 0.5 * rho * 125.0);
+            let m_dim = Matrix2::new(
+                k * (0.036391 + 0.031545),
+                k * l * 0.000130,
+                k * l * 0.000146,
+                k * l * l * (0.001925 + 0.001573),
+            );
+            assert_relative_eq!(m.dimensional_mass_matrix(), m_dim, max_relative = 1e-14);
+            assert_relative_eq!(k * 0.036391 * 1025.0 / rho, 2331.3, max_relative = 1e-4); // m (kg)
+            for _ in 0..20 {
+                let x = SVector::<f64, 5>::from_fn(|i, _| match i {
+                    2 => rng.uniform(-0.3, 0.3),
+                    3 => rng.uniform(-0.5, 0.5),
+                    4 => rng.uniform(-0.1, 0.1),
+                    _ => rng.uniform(-50.0, 50.0),
+                });
+                let f = nalgebra::Vector2::new(rng.uniform(-1e3, 1e3), rng.uniform(-5e3, 5e3));
+                let u = Vector1::new(rng.uniform(-0.6, 0.6));
+                check_forced(&m, &x, &u, [3, 4], [2, 4], &m_dim, &f);
+            }
+        }
+        // The unforced derivative does not depend on ρ.
+        let x = SVector::<f64, 5>::from_column_slice(&[1.0, 2.0, 0.05, 0.1, -0.02]);
+        let a = Dsrv::default()
+            .derivative(0.0, &x, &Vector1::new(0.1))
+            .unwrap();
+        let b = Dsrv::default()
+            .with_water_density(1000.0)
+            .unwrap()
+            .derivative(0.0, &x, &Vector1::new(0.1))
+            .unwrap();
+        assert_eq!(a, b);
+    }
+
+    #[test]
+    fn water_density_is_checked_and_cast() {
+        use crate::model::Cast;
+        let d = Dsrv::<f64>::default();
+        assert_eq!(d.water_density(), 1025.0);
+        for rho in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            assert!(d.with_water_density(rho).is_err());
+        }
+        assert!(matches!(
+            d.with_water_density(0.0),
+            Err(Error::OutOfRange { name: "rho", .. })
+        ));
+        let d32: Dsrv<f32> = d.with_water_density(998.0).unwrap().cast().unwrap();
+        assert_eq!(d32.water_density(), 998.0);
     }
 
     #[test]

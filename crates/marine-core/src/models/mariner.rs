@@ -64,8 +64,8 @@ use nalgebra::{Matrix2, Matrix3, SVector, Vector3, Vector6};
 use super::rudder::{RudderServo, positive};
 use crate::error::{Error, Result, check_finite};
 use crate::model::Model;
-use crate::model::planar::{self, RUDDER_STATE, SURGE_SWAY_YAW};
-use crate::model::{Quantity, Signature};
+use crate::model::Signature;
+use crate::model::planar;
 use crate::real::{Real, cst, to_f64};
 
 /// Names of the seven states `[x, y, ψ, u, v, r, δ]`, in order.
@@ -74,9 +74,12 @@ pub const STATE_NAMES: [&str; 7] = ["x", "y", "psi", "u", "v", "r", "delta"];
 pub const INPUT_NAMES: [&str; 1] = ["delta_c"];
 
 /// Names, units and roles of the Mariner: `x = [x, y, ψ, u, v, r, δ]` (`u` the surge perturbation from `U₀`), `u = [δ_c]` (rad, ±40°).
-pub const SIGNATURE: Signature =
-    Signature::plain("mariner", &STATES, &[planar::rudder_command(40.0, 1)], 3);
-const STATES: [Quantity; 7] = planar::states(&SURGE_SWAY_YAW, &[RUDDER_STATE]);
+pub const SIGNATURE: Signature = Signature::plain(
+    "mariner",
+    &planar::SURGE_SWAY_YAW_RUDDER,
+    &[planar::rudder_command(40.0, 1)],
+    3,
+);
 /// The MSS default nominal speed `U₀` = 15 kn = 7.7175 m/s (mariner.m).
 pub const NOMINAL_SPEED: f64 = 7.7175;
 /// The length between perpendiculars `L` = 160.93 m (mariner.m; Chislett & Strøm-Tejsen 1965).
@@ -285,8 +288,8 @@ impl<T: Real> Mariner<T> {
     planar::rudder_accessors!(
         "The rudder servo (40°, 5°/s, `T_δ` = 1 s; MSS mariner.m, where 40° replaced the \
          original 30° in 2003 to allow the IMO 35° turning circle).",
-        "40°",
-        "5°/s"
+        " = 40°",
+        " = 5°/s"
     );
 
     /// The non-dimensional (prime) mass matrix `[m'₁₁ 0 0; 0 m'₂₂ m'₂₃; 0 m'₃₂ m'₃₃]`, in units of

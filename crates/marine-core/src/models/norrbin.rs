@@ -39,12 +39,27 @@
 //! * `d_r` has the units of `K δ`, rad/s (an equivalent rudder disturbance); MSS's help text
 //!   calls it a yaw moment in N·m, which the equation cannot hold.
 //! * A speed outside the model's range is [`Error::OutOfRange`] naming `U` (MSS: `error`).
+//!
+//! ## External force (not in MSS)
+//! Norrbin's equation is the yaw equation `m₃₃ ṙ + d (n₃ r³ + n₁ r) = N_δ δ + N` divided by the
+//! linear yaw damping `d` (N·m·s/rad), with `T = m₃₃/d` and `K = N_δ/d`; `m₃₃ = I_z − N_ṙ`
+//! (kg·m²) is the yaw inertia with added mass. An external yaw moment `N` (N·m) therefore adds
+//!
+//! ```text
+//! Δṙ = N / m₃₃      (the equivalent disturbance d_r = N/d = N T/m₃₃, rad/s)
+//! ```
+//!
+//! The tables give `K` and `T` only, not `m₃₃`: set it with [`Norrbin::with_yaw_inertia`] (no
+//! inertia is assumed for the frigate or the Zeefakkel); without it a non-zero `N` is
+//! [`Error::Unsupported`]. The heading model has constant speed and no sway, roll or pitch, so
+//! `X`, `Y`, `Z`, `K` and `M` of `w = [X, Y, Z, K, M, N]` are refused.
 
-use nalgebra::{SVector, Vector1};
+use nalgebra::{SVector, Vector1, Vector6};
 
 use super::rudder::{RudderServo, positive};
 use crate::error::{Error, Result, check_finite};
 use crate::model::Model;
+use crate::model::planar;
 use crate::model::{InputSpec, Quantity, Role, Signature};
 use crate::real::{Real, cst, to_f64};
 
@@ -69,27 +84,12 @@ pub const SIGNATURE: Signature = Signature::plain(
 );
 
 /// The rudder command of the Norrbin models (±30°, the frigate's and the Zeefakkel's limit).
-const RUDDER_INPUT: InputSpec = InputSpec::limited(
-    "delta_c",
-    "rad",
-    Role::Rudder,
-    -30.0 * core::f64::consts::PI / 180.0,
-    30.0 * core::f64::consts::PI / 180.0,
-    1,
-);
+const RUDDER_INPUT: InputSpec = planar::rudder_command(30.0, 1);
 
 /// The 7-state maneuvering form `x = [x, y, ψ, u, v, r, δ]` (`u = U`, `v = 0` held).
 pub const MANEUVERING_SIGNATURE: Signature = Signature::plain(
     "norrbin",
-    &[
-        Quantity::new("x", "m", Role::North),
-        Quantity::new("y", "m", Role::East),
-        Quantity::new("psi", "rad", Role::Yaw),
-        Quantity::new("u", "m/s", Role::Surge),
-        Quantity::new("v", "m/s", Role::Sway),
-        Quantity::new("r", "rad/s", Role::YawRate),
-        Quantity::new("delta", "rad", Role::Rudder),
-    ],
+    &planar::SURGE_SWAY_YAW_RUDDER,
     &[RUDDER_INPUT],
     3,
 );
@@ -157,6 +157,8 @@ pub struct Norrbin<T: Real = f64> {
     n1: T,
     n3: T,
     rudder: RudderServo<T>,
+    /// The yaw inertia `m₃₃ = I_z − N_ṙ` (kg·m²), if given ([`Norrbin::with_yaw_inertia`]).
+    yaw_inertia: Option<T>,
 }
 
 impl<T: Real> Norrbin<T> {
@@ -187,7 +189,42 @@ impl<T: Real> Norrbin<T> {
             n1,
             n3,
             rudder,
+            yaw_inertia: None,
         })
+    }
+
+    /// The model with the yaw inertia `m₃₃ = I_z − N_ṙ` (kg·m², rigid body plus added mass), so
+    /// that [`Model::derivative_forced`] can take an external yaw moment `N`: `Δṙ = N/m₃₃`
+    /// (module documentation). The heading dynamics without `w` do not depend on it.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] / [`Error::OutOfRange`] (naming `yaw_inertia`) unless `m₃₃` is finite
+    /// and `> 0`.
+    pub fn with_yaw_inertia(mut self, m33: T) -> Result<Self> {
+        self.yaw_inertia = Some(positive("yaw_inertia", m33)?);
+        Ok(self)
+    }
+
+    /// The yaw inertia `m₃₃` (kg·m²) given to [`Norrbin::with_yaw_inertia`], if any.
+    pub fn yaw_inertia(&self) -> Option<T> {
+        self.yaw_inertia
+    }
+
+    /// Adds `Δṙ = N/m₃₃` of the external force `w` to the yaw-rate row `row` of `xdot`.
+    fn add_yaw_moment<const N: usize>(
+        &self,
+        xdot: &mut SVector<T, N>,
+        row: usize,
+        w: &Vector6<T>,
+    ) -> Result<()> {
+        let n = Vector1::new(planar::yaw_moment(w)?);
+        match self.yaw_inertia {
+            Some(m33) => planar::add_acceleration(xdot, [row], &Vector1::new(T::one() / m33), &n),
+            None if n[0] == T::zero() => Ok(()),
+            None => Err(Error::Unsupported {
+                what: "a yaw moment on a Norrbin model without its yaw inertia (set it with Norrbin::with_yaw_inertia)",
+            }),
+        }
     }
 
     fn check_speed(u: T, lo: f64, hi: f64, expected: &'static str) -> Result<()> {
@@ -263,20 +300,11 @@ impl<T: Real> Norrbin<T> {
         (self.n1, self.n3)
     }
 
-    /// The rudder servo (30°, 10°/s, `T_δ` = 1 s for both ships).
-    pub fn rudder(&self) -> &RudderServo<T> {
-        &self.rudder
-    }
-
-    /// The maximum rudder angle `δ_max` (rad).
-    pub fn max_rudder_angle(&self) -> T {
-        self.rudder.max_angle
-    }
-
-    /// The maximum rudder rate `δ̇_max` (rad/s).
-    pub fn max_rudder_rate(&self) -> T {
-        self.rudder.max_rate
-    }
+    planar::rudder_accessors!(
+        "The rudder servo (30°, 10°/s, `T_δ` = 1 s for both ships).",
+        "",
+        ""
+    );
 
     /// The yaw acceleration `ṙ = (K δ + d_r − n₃ r³ − n₁ r)/T` (rad/s²) for the yaw rate `r`
     /// (rad/s), the rudder angle `δ` (rad) and the disturbance `d_r` (rad/s, in the units of `K δ`).
@@ -322,6 +350,24 @@ impl<T: Real> Model<T, 5, 1> for Norrbin<T> {
         ]))
     }
 
+    /// `ẋ` under the external force `w`: `ṙ` gains `N/m₃₃` (module documentation).
+    ///
+    /// # Errors
+    /// As [`Model::derivative`]; [`Error::Unsupported`] for a non-zero `X`, `Y`, `Z`, `K` or `M`,
+    /// or a non-zero `N` without the yaw inertia ([`Norrbin::with_yaw_inertia`]);
+    /// [`Error::NonFinite`] for a non-finite `N`.
+    fn derivative_forced(
+        &self,
+        t: T,
+        x: &SVector<T, 5>,
+        u: &Vector1<T>,
+        w: &Vector6<T>,
+    ) -> Result<SVector<T, 5>> {
+        let mut xdot = self.derivative(t, x, u)?;
+        self.add_yaw_moment(&mut xdot, 3, w)?;
+        Ok(xdot)
+    }
+
     fn position_len(&self) -> usize {
         3
     }
@@ -343,11 +389,11 @@ impl<T: Real> Model<T, 7, 1> for Norrbin<T> {
     fn derivative(&self, _t: T, x: &SVector<T, 7>, u: &Vector1<T>) -> Result<SVector<T, 7>> {
         check_finite("x", x.iter())?;
         check_finite("u", u.iter())?;
-        let (s, c) = x[2].sin_cos();
+        let e = planar::planar_position_rate(x[2], x[3], x[4], x[5]);
         let x_dot = SVector::<T, 7>::from([
-            c * x[3] - s * x[4],
-            s * x[3] + c * x[4],
-            x[5],
+            e[0],
+            e[1],
+            e[2],
             T::zero(),
             T::zero(),
             self.acceleration(x[5], x[6], T::zero()),
@@ -357,14 +403,24 @@ impl<T: Real> Model<T, 7, 1> for Norrbin<T> {
         Ok(x_dot)
     }
 
+    /// As the 5-state form: `ṙ` gains `N/m₃₃`.
+    ///
+    /// # Errors
+    /// As the 5-state form.
+    fn derivative_forced(
+        &self,
+        t: T,
+        x: &SVector<T, 7>,
+        u: &Vector1<T>,
+        w: &Vector6<T>,
+    ) -> Result<SVector<T, 7>> {
+        let mut xdot = self.derivative(t, x, u)?;
+        self.add_yaw_moment(&mut xdot, 5, w)?;
+        Ok(xdot)
+    }
+
     fn position_rate(&self, _t: T, x: &SVector<T, 7>, _u: &Vector1<T>) -> Result<SVector<T, 7>> {
-        check_finite("x", x.iter())?;
-        let (s, c) = x[2].sin_cos();
-        let mut d = SVector::<T, 7>::zeros();
-        d[0] = c * x[3] - s * x[4];
-        d[1] = s * x[3] + c * x[4];
-        d[2] = x[5];
-        Ok(d)
+        planar::checked_position_rate(x)
     }
 
     fn position_len(&self) -> usize {
@@ -372,20 +428,25 @@ impl<T: Real> Model<T, 7, 1> for Norrbin<T> {
     }
 }
 
-/// The Norrbin model on another scalar: `K` (1/s), `T` (s), `n₁`, `n₃` (s²/rad²), the speed (m/s) and the rudder servo converted; no current (`E = 0`).
+/// The Norrbin model on another scalar: `K` (1/s), `T` (s), `n₁`, `n₃` (s²/rad²), the speed
+/// (m/s), the rudder servo and the yaw inertia (kg·m², if set) converted; no current (`E = 0`).
 impl<T: Real> crate::model::Cast for Norrbin<T> {
     type On<S: Real> = Norrbin<S>;
 
     fn cast<S: Real>(&self) -> Result<Norrbin<S>> {
         use crate::model::recast;
-        Norrbin::new(
+        let model = Norrbin::new(
             recast(self.k),
             recast(self.t),
             recast(self.n1),
             recast(self.n3),
             recast(self.speed),
             self.rudder.cast()?,
-        )
+        )?;
+        match self.yaw_inertia {
+            Some(m33) => model.with_yaw_inertia(recast(m33)),
+            None => Ok(model),
+        }
     }
 }
 
@@ -447,6 +508,78 @@ mod tests {
         // Track at constant speed.
         let xf = out[6000];
         assert!((xf[0] * xf[0] + xf[1] * xf[1]).sqrt() <= 9.0 * 300.0);
+    }
+
+    #[test]
+    fn external_yaw_moment_through_the_yaw_inertia() {
+        use crate::model::planar::testing::check_forced;
+        use crate::model::testing::Rng;
+        let mut rng = Rng::new(0x40bb);
+        let m33 = 4.2e9; // an arbitrary yaw inertia (kg m²), not the frigate's
+        let ship = Norrbin::frigate(9.0)
+            .unwrap()
+            .with_yaw_inertia(m33)
+            .unwrap();
+        let m_dim = nalgebra::Matrix1::new(m33);
+        for _ in 0..20 {
+            let (psi, r, delta) = (
+                rng.uniform(-3.0, 3.0),
+                rng.uniform(-0.02, 0.02),
+                rng.uniform(-0.5, 0.5),
+            );
+            let n = Vector1::new(rng.uniform(-1e7, 1e7));
+            let u = Vector1::new(rng.uniform(-0.5, 0.5));
+            let x5 = SVector::<f64, 5>::from([1.0, 2.0, psi, r, delta]);
+            let x7 = SVector::<f64, 7>::from([1.0, 2.0, psi, 9.0, 0.0, r, delta]);
+            check_forced::<_, 5, 1, 1>(&ship, &x5, &u, [3], [5], &m_dim, &n);
+            check_forced::<_, 7, 1, 1>(&ship, &x7, &u, [5], [5], &m_dim, &n);
+            // The same as the equivalent disturbance d_r = N T/m₃₃ inside the equation.
+            let w = Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, n[0]);
+            let free = Model::<f64, 5, 1>::derivative(&ship, 0.0, &x5, &u).unwrap();
+            let forced = Model::<f64, 5, 1>::derivative_forced(&ship, 0.0, &x5, &u, &w).unwrap();
+            let d_r = n[0] * ship.time_constant() / m33;
+            let expected = ship.acceleration(r, delta, d_r) - ship.acceleration(r, delta, 0.0);
+            assert_relative_eq!(forced[3] - free[3], expected, max_relative = 1e-9);
+        }
+        // Without the inertia: w = 0 passes, a yaw moment is refused, the others too.
+        let bare = Norrbin::zeefakkel(3.0).unwrap();
+        assert_eq!(bare.yaw_inertia(), None);
+        let x = SVector::<f64, 5>::from([0.0, 0.0, 0.1, 0.01, 0.1]);
+        let u = Vector1::new(0.2);
+        assert_eq!(
+            bare.derivative_forced(0.0, &x, &u, &Vector6::zeros())
+                .unwrap(),
+            bare.derivative(0.0, &x, &u).unwrap()
+        );
+        for k in 0..6 {
+            let mut w = Vector6::zeros();
+            w[k] = 1.0;
+            assert!(matches!(
+                bare.derivative_forced(0.0, &x, &u, &w),
+                Err(Error::Unsupported { .. })
+            ));
+        }
+    }
+
+    #[test]
+    fn yaw_inertia_is_checked_and_cast() {
+        use crate::model::Cast;
+        let f = Norrbin::frigate(8.0).unwrap();
+        for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            assert!(f.clone().with_yaw_inertia(bad).is_err());
+        }
+        assert!(matches!(
+            f.clone().with_yaw_inertia(-1.0),
+            Err(Error::OutOfRange {
+                name: "yaw_inertia",
+                ..
+            })
+        ));
+        let f = f.with_yaw_inertia(3e9).unwrap();
+        let f32m: Norrbin<f32> = f.cast().unwrap();
+        assert_eq!(f32m.yaw_inertia(), Some(3e9));
+        let bare: Norrbin<f32> = Norrbin::frigate(8.0).unwrap().cast().unwrap();
+        assert_eq!(bare.yaw_inertia(), None);
     }
 
     #[test]

@@ -314,8 +314,8 @@ impl<T: Real> Tanker<T> {
 
     planar::rudder_accessors!(
         "The rudder servo: 10°, 2.33°/s, `T_δ` = 1 s (tanker.m).",
-        "10°",
-        "2.33°/s"
+        " = 10°",
+        " = 2.33°/s"
     );
 
     /// The shaft speed limit 80 rpm (rad/s).
