@@ -166,6 +166,33 @@ pub(crate) fn position_rate_sc<T: Real, const N: usize>(
     d
 }
 
+/// `ẋ = [R(ψ) ν; ν̇]` of a state `[x, y, ψ, u, v, r]` given `(sin ψ, cos ψ)`, `ν = [u, v, r]`
+/// and the acceleration `ν̇`.
+///
+/// # Errors
+/// [`Error::NonFinite`] naming `x or u` if the derivative is not finite.
+#[inline(always)]
+pub(crate) fn rates_3dof_sc<T: Real>(
+    s: T,
+    c: T,
+    nu: &Vector3<T>,
+    a: &Vector3<T>,
+) -> Result<SVector<T, 6>> {
+    let xdot = SVector::<T, 6>::new(
+        c * nu.x - s * nu.y,
+        s * nu.x + c * nu.y,
+        nu.z,
+        a.x,
+        a.y,
+        a.z,
+    );
+    if crate::real::all_finite(xdot.iter()) {
+        Ok(xdot)
+    } else {
+        Err(Error::NonFinite { name: "x or u" })
+    }
+}
+
 /// [`position_rate_sc`] for a state `[x, y, ψ, u, v, r, …]`, after checking that it is finite.
 ///
 /// # Errors
@@ -323,10 +350,10 @@ macro_rules! rudder_accessors {
 pub(crate) use rudder_accessors;
 
 /// The water density accessor and builder of a prime-system model without an
-/// [`Environment`](crate::Environment) (fields `rho: T` and `m_dim_inv`, the latter recomputed
-/// by the model's `dimensional_inertia_inverse`).
+/// [`Environment`](crate::Environment) (fields `rho: T` and `m_dim_inv`, the inverse of the
+/// dimensional inertia returned by the method `$inertia`, of type `$matrix`).
 macro_rules! water_density_builder {
-    ($model:literal) => {
+    ($model:literal, $inertia:ident, $matrix:ty) => {
         /// The water density `ρ` (kg/m³) that makes an external force `w` of
         /// [`Model::derivative_forced`](crate::model::Model::derivative_forced) dimensional
         /// (default `ρ = 1025 kg/m³`, sea water, as [`Environment::default`](crate::Environment)).
@@ -346,12 +373,30 @@ macro_rules! water_density_builder {
         /// [`Error::OutOfRange`](crate::error::Error::OutOfRange) unless `0 < ρ ≤ 10⁵ kg/m³`.
         pub fn with_water_density(mut self, rho: T) -> crate::error::Result<Self> {
             self.rho = crate::environment::check_water_density("rho", rho)?;
-            self.m_dim_inv = self.dimensional_inertia_inverse()?;
+            let m: $matrix = self.$inertia();
+            self.m_dim_inv = crate::model::planar::inertia_inverse(m)?;
             Ok(self)
         }
     };
 }
 pub(crate) use water_density_builder;
+
+/// The [`Cast`](crate::model::Cast) of a model built by `$model::new(u0)` (field `u0`, m/s) and
+/// [`with_water_density`](water_density_builder) (field `rho`, kg/m³), documented with `$doc`.
+macro_rules! cast_at_speed_and_density {
+    ($model:ident, $doc:literal) => {
+        #[doc = $doc]
+        impl<T: Real> crate::model::Cast for $model<T> {
+            type On<S: Real> = $model<S>;
+
+            fn cast<S: Real>(&self) -> crate::error::Result<$model<S>> {
+                use crate::model::recast;
+                $model::new(recast(self.u0))?.with_water_density(recast(self.rho))
+            }
+        }
+    };
+}
+pub(crate) use cast_at_speed_and_density;
 
 /// The default water density `ρ = 1025 kg/m³` of [`Environment::default`](crate::Environment).
 pub(crate) fn default_water_density<T: Real>() -> T {

@@ -46,7 +46,8 @@ use crate::Environment;
 use crate::error::{Error, Result};
 use crate::hydrodynamics::added_mass_surge;
 use crate::model::Model;
-use crate::model::{InputSpec, Quantity, Role, Signature};
+use crate::model::planar;
+use crate::model::{InputSpec, Role, Signature};
 use crate::real::{Real, cst, to_f64};
 
 /// Names of the six states `[x, y, ψ, u, v, r]` (m, m, rad, m/s, m/s, rad/s), in order.
@@ -57,14 +58,7 @@ pub const INPUT_NAMES: [&str; 2] = ["X", "delta"];
 /// Names, units and roles of the Clarke 1983 ship: `x = [x, y, ψ, u, v, r]`, `u = [X, δ]` (N, rad; the rudder is not saturated).
 pub const SIGNATURE: Signature = Signature::plain(
     "clarke83",
-    &[
-        Quantity::new("x", "m", Role::North),
-        Quantity::new("y", "m", Role::East),
-        Quantity::new("psi", "rad", Role::Yaw),
-        Quantity::new("u", "m/s", Role::Surge),
-        Quantity::new("v", "m/s", Role::Sway),
-        Quantity::new("r", "rad/s", Role::YawRate),
-    ],
+    &planar::SURGE_SWAY_YAW,
     &[
         InputSpec::free("X", "N", Role::Force(0)),
         InputSpec::limited(
@@ -376,7 +370,7 @@ impl<T: Real> Clarke83<T> {
 
     /// The speed `U = √(u² + v²)` (m/s).
     pub fn speed(&self, x: &SVector<T, 6>) -> T {
-        (x[3] * x[3] + x[4] * x[4]).sqrt()
+        planar::speed(x[3], x[4])
     }
 }
 
@@ -407,21 +401,14 @@ impl<T: Real> Model<T, 6, 2> for Clarke83<T> {
         u: &SVector<T, 2>,
         w: &nalgebra::Vector6<T>,
     ) -> Result<SVector<T, 6>> {
-        let f = crate::model::horizontal_force(w)?;
+        let f = planar::horizontal_force(w)?;
         self.derivative_with(x, u, Some(&f))
     }
 
     #[inline]
     fn position_rate(&self, _t: T, x: &SVector<T, 6>, _u: &SVector<T, 2>) -> Result<SVector<T, 6>> {
         let (s, c) = x[2].sin_cos();
-        Ok(SVector::<T, 6>::new(
-            c * x[3] - s * x[4],
-            s * x[3] + c * x[4],
-            x[5],
-            T::zero(),
-            T::zero(),
-            T::zero(),
-        ))
+        Ok(planar::position_rate_sc(s, c, x))
     }
 
     fn position_len(&self) -> usize {
@@ -444,19 +431,7 @@ impl<T: Real> Clarke83<T> {
         if let Some(f) = f {
             a += self.m_inv * f;
         }
-        let xdot = SVector::<T, 6>::new(
-            c * nu.x - s * nu.y,
-            s * nu.x + c * nu.y,
-            nu.z,
-            a.x,
-            a.y,
-            a.z,
-        );
-        if crate::real::all_finite(xdot.iter()) {
-            Ok(xdot)
-        } else {
-            Err(Error::NonFinite { name: "x or u" })
-        }
+        planar::rates_3dof_sc(s, c, &nu, &a)
     }
 }
 

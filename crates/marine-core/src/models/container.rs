@@ -632,7 +632,7 @@ impl<T: Real> LinearContainer<T> {
         let m_inv = (t * m_prime * t_inv)
             .try_inverse()
             .ok_or(Error::NotPositiveDefinite { name: "M" })?;
-        let mut ship = Self {
+        Self {
             u0,
             length,
             rudder: RudderServo {
@@ -647,24 +647,19 @@ impl<T: Real> LinearContainer<T> {
             n_prime,
             g_prime,
             b_prime,
-            rho: planar::default_water_density(),
+            rho: T::one(),
             m_dim_inv: Matrix3::zeros(),
-        };
-        ship.m_dim_inv = ship.dimensional_inertia_inverse()?;
-        Ok(ship)
+        }
+        .with_water_density(planar::default_water_density())
     }
 
-    planar::water_density_builder!("linear container ship");
+    planar::water_density_builder!("linear container ship", mass_matrix, Matrix3<T>);
 
     /// The dimensional inertia `M = ½ρL³ [m'_vv L m'_vr L m'_vp; L m'_rv L² m'_rr L m'_rp;
     /// L m'_pv L m'_pr L² m'_pp]` (kg, kg·m, kg·m²) in the order `[v, r, p]`:
     /// `M Δ[v̇, ṙ, ṗ] = [Y, N, K]` for an external force.
     pub fn mass_matrix(&self) -> Matrix3<T> {
         planar::prime_mass_dimensional(&self.m_prime, self.rho, self.length, [false, true, true])
-    }
-
-    fn dimensional_inertia_inverse(&self) -> Result<Matrix3<T>> {
-        planar::inertia_inverse(self.mass_matrix())
     }
 
     /// The service speed `U₀` (m/s).
@@ -782,16 +777,11 @@ impl<T: Real> crate::model::Cast for Container<T> {
     }
 }
 
-/// The linear container ship on another scalar: [`LinearContainer::new`] at the cast nominal
-/// speed `U₀` (m/s) with the cast water density (kg/m³); no current (`E = 0`).
-impl<T: Real> crate::model::Cast for LinearContainer<T> {
-    type On<S: Real> = LinearContainer<S>;
-
-    fn cast<S: Real>(&self) -> Result<LinearContainer<S>> {
-        use crate::model::recast;
-        LinearContainer::new(recast(self.u0))?.with_water_density(recast(self.rho))
-    }
-}
+planar::cast_at_speed_and_density!(
+    LinearContainer,
+    "The linear container ship on another scalar: [`LinearContainer::new`] at the cast nominal \
+     speed `U₀` (m/s) with the cast water density (kg/m³); no current (`E = 0`)."
+);
 
 #[cfg(test)]
 mod tests {

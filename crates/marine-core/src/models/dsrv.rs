@@ -173,7 +173,7 @@ impl<T: Real> Dsrv<T> {
         dsrv
     }
 
-    planar::water_density_builder!("DSRV");
+    planar::water_density_builder!("DSRV", dimensional_mass_matrix, Matrix2<T>);
 
     /// The dimensional inertia `M = ½ρL³ [m′ − Z′_ẇ, −L Z′_q̇; −L M′_ẇ, L² (I′_y − M′_q̇)]`
     /// (kg, kg·m, kg·m²) with `L` = [`LENGTH`]: `M Δ[ẇ, q̇] = [Z, M]` for an external force
@@ -182,16 +182,13 @@ impl<T: Real> Dsrv<T> {
         planar::prime_mass_dimensional(&self.m, self.rho, cst(LENGTH), [false, true])
     }
 
-    /// The inverse of [`Dsrv::dimensional_mass_matrix`] by Cramer's rule (its determinant is
-    /// `(½ρL³)² L²` times the constant 2.376·10⁻⁴ of the model, never zero for `ρ > 0`).
+    /// The inverse of [`Dsrv::dimensional_mass_matrix`] by Cramer's rule, as nalgebra's
+    /// `try_inverse` of a 2×2 matrix computes it (its determinant is `(½ρL³)² L²` times the
+    /// constant 2.376·10⁻⁴ of the model, never zero for `ρ > 0`).
     fn closed_form_inertia_inverse(&self) -> Matrix2<T> {
         let m = self.dimensional_mass_matrix();
-        let det = m[(0, 0)] * m[(1, 1)] - m[(0, 1)] * m[(1, 0)];
+        let det = m[(0, 0)] * m[(1, 1)] - m[(1, 0)] * m[(0, 1)];
         Matrix2::new(m[(1, 1)], -m[(0, 1)], -m[(1, 0)], m[(0, 0)]) / det
-    }
-
-    fn dimensional_inertia_inverse(&self) -> Result<Matrix2<T>> {
-        Ok(self.closed_form_inertia_inverse())
     }
 
     /// The cruise speed `U₀` (m/s).
@@ -274,16 +271,11 @@ impl<T: Real> Model<T, 5, 1> for Dsrv<T> {
     }
 }
 
-/// The DSRV on another scalar: [`Dsrv::new`] at the cast cruise speed `U₀` (m/s) with the cast
-/// water density (kg/m³); no current (`E = 0`).
-impl<T: Real> crate::model::Cast for Dsrv<T> {
-    type On<S: Real> = Dsrv<S>;
-
-    fn cast<S: Real>(&self) -> Result<Dsrv<S>> {
-        use crate::model::recast;
-        Dsrv::new(recast(self.u0))?.with_water_density(recast(self.rho))
-    }
-}
+planar::cast_at_speed_and_density!(
+    Dsrv,
+    "The DSRV on another scalar: [`Dsrv::new`] at the cast cruise speed `U₀` (m/s) with the cast \
+     water density (kg/m³); no current (`E = 0`)."
+);
 
 #[cfg(test)]
 mod tests {
@@ -391,6 +383,8 @@ mod tests {
         ));
         let d32: Dsrv<f32> = d.with_water_density(998.0).unwrap().cast().unwrap();
         assert_eq!(d32.water_density(), 998.0);
+        // The default's closed-form inverse is the builder's, bit for bit.
+        assert_eq!(d, d.with_water_density(1025.0).unwrap());
     }
 
     #[test]

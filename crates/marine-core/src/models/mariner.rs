@@ -242,7 +242,7 @@ impl<T: Real> Mariner<T> {
             n0uu: e(3.0),
         };
         let length = c(LENGTH);
-        let mut ship = Self {
+        Self {
             u0,
             length,
             inv_length: T::one() / length,
@@ -255,24 +255,19 @@ impl<T: Real> Mariner<T> {
             inv_m11: T::one() / m11,
             inv_m_sy,
             k,
-            rho: planar::default_water_density(),
+            rho: T::one(),
             m_dim_inv: Matrix3::zeros(),
-        };
-        ship.m_dim_inv = ship.dimensional_inertia_inverse()?;
-        Ok(ship)
+        }
+        .with_water_density(planar::default_water_density())
     }
 
-    planar::water_density_builder!("Mariner");
+    planar::water_density_builder!("Mariner", mass_matrix, Matrix3<T>);
 
     /// The dimensional inertia `M = ½ρL³ [m'₁₁ 0 0; 0 m'₂₂ L m'₂₃; 0 L m'₃₂ L² m'₃₃]` (kg, kg·m,
     /// kg·m²) in the order `[u, v, r]`, with which an external force `[X, Y, N]` accelerates
     /// the ship: `M Δν̇ = [X, Y, N]` (module documentation).
     pub fn mass_matrix(&self) -> Matrix3<T> {
         planar::prime_mass_dimensional(&self.m_prime, self.rho, self.length, [false, false, true])
-    }
-
-    fn dimensional_inertia_inverse(&self) -> Result<Matrix3<T>> {
-        planar::inertia_inverse(self.mass_matrix())
     }
 
     /// The nominal speed `U₀` (m/s).
@@ -423,16 +418,11 @@ impl<T: Real> Model<T, 7, 1> for Mariner<T> {
     }
 }
 
-/// The Mariner on another scalar: [`Mariner::new`] at the cast nominal speed `U₀` (m/s) with the
-/// cast water density (kg/m³); no environment, no current (`E = 0`).
-impl<T: Real> crate::model::Cast for Mariner<T> {
-    type On<S: Real> = Mariner<S>;
-
-    fn cast<S: Real>(&self) -> Result<Mariner<S>> {
-        use crate::model::recast;
-        Mariner::new(recast(self.u0))?.with_water_density(recast(self.rho))
-    }
-}
+planar::cast_at_speed_and_density!(
+    Mariner,
+    "The Mariner on another scalar: [`Mariner::new`] at the cast nominal speed `U₀` (m/s) with \
+     the cast water density (kg/m³); no environment, no current (`E = 0`)."
+);
 
 #[cfg(test)]
 mod tests {

@@ -59,8 +59,8 @@ use nalgebra::{SVector, Vector1, Vector6};
 use super::rudder::{RudderServo, positive};
 use crate::error::{Error, Result, check_finite};
 use crate::model::Model;
-use crate::model::planar;
-use crate::model::{InputSpec, Quantity, Role, Signature};
+use crate::model::planar::{self, SURGE_SWAY_YAW};
+use crate::model::{InputSpec, Quantity, Signature};
 use crate::real::{Real, cst, to_f64};
 
 /// Names of the five states `[x, y, ψ, r, δ]`, in order.
@@ -70,17 +70,11 @@ pub const INPUT_NAMES: [&str; 1] = ["delta_c"];
 
 /// Names, units and roles of the Norrbin heading model: `x = [x, y, ψ, r, δ]`, `u = [δ_c]` (rad;
 /// the frigate and the Zeefakkel saturate at ±30°, other instances at their own limit).
-pub const SIGNATURE: Signature = Signature::plain(
-    "norrbin",
-    &[
-        Quantity::new("x", "m", Role::North),
-        Quantity::new("y", "m", Role::East),
-        Quantity::new("psi", "rad", Role::Yaw),
-        Quantity::new("r", "rad/s", Role::YawRate),
-        Quantity::new("delta", "rad", Role::Rudder),
-    ],
-    &[RUDDER_INPUT],
-    3,
+pub const SIGNATURE: Signature = Signature::plain("norrbin", &STATES, &[RUDDER_INPUT], 3);
+/// `[x, y, ψ]`, then `r` and `δ`.
+const STATES: [Quantity; 5] = planar::states(
+    SURGE_SWAY_YAW.split_at(3).0,
+    &[SURGE_SWAY_YAW[5], planar::RUDDER_STATE],
 );
 
 /// The rudder command of the Norrbin models (±30°, the frigate's and the Zeefakkel's limit).

@@ -41,6 +41,7 @@ use nalgebra::{Matrix2, Matrix3, SMatrix, SVector, Vector3};
 use crate::Environment;
 use crate::error::{Error, Result};
 use crate::model::Model;
+use crate::model::planar::{self, SURGE_SWAY_YAW, position_rate_sc};
 use crate::model::{InputSpec, Quantity, Role, Signature};
 use crate::real::{Real, cst};
 
@@ -52,14 +53,7 @@ pub const INPUT_NAMES: [&str; 3] = ["X", "Y", "N"];
 /// Names, units and roles of the 3-DOF supply vessel: `x = [x, y, ψ, u, v, r]`, `u = [X, Y, N]` (N, N·m).
 pub const SIGNATURE: Signature = Signature::plain(
     "supply",
-    &[
-        Quantity::new("x", "m", Role::North),
-        Quantity::new("y", "m", Role::East),
-        Quantity::new("psi", "rad", Role::Yaw),
-        Quantity::new("u", "m/s", Role::Surge),
-        Quantity::new("v", "m/s", Role::Sway),
-        Quantity::new("r", "rad/s", Role::YawRate),
-    ],
+    &SURGE_SWAY_YAW,
     &[
         InputSpec::free("X", "N", Role::Force(0)),
         InputSpec::free("Y", "N", Role::Force(1)),
@@ -258,7 +252,7 @@ impl<T: Real> Supply<T> {
 
     /// The speed `U = √(u² + v²)` (m/s), MSS's second output.
     pub fn speed(&self, x: &SVector<T, 6>) -> T {
-        (x[3] * x[3] + x[4] * x[4]).sqrt()
+        planar::speed(x[3], x[4])
     }
 }
 
@@ -295,7 +289,7 @@ impl<T: Real> Model<T, 6, 3> for Supply<T> {
     ) -> Option<Result<SVector<T, 6>>> {
         let tau = match w {
             None => *u,
-            Some(w) => match crate::model::horizontal_force(w) {
+            Some(w) => match planar::horizontal_force(w) {
                 Ok(f) => u + f,
                 Err(e) => return Some(Err(e)),
             },
@@ -320,7 +314,7 @@ impl<T: Real> Model<T, 6, 3> for Supply<T> {
         u: &SVector<T, 3>,
         w: &nalgebra::Vector6<T>,
     ) -> Result<SVector<T, 6>> {
-        let tau = u + crate::model::horizontal_force(w)?;
+        let tau = u + planar::horizontal_force(w)?;
         let (s, c) = x[2].sin_cos();
         self.derivative_sc(s, c, x, &tau)
     }
@@ -342,30 +336,8 @@ impl<T: Real> Supply<T> {
     ) -> Result<SVector<T, 6>> {
         let nu = Vector3::new(x[3], x[4], x[5]);
         let a = self.acceleration_sc(s, c, &nu, u);
-        let xdot = SVector::<T, 6>::new(
-            c * nu.x - s * nu.y,
-            s * nu.x + c * nu.y,
-            nu.z,
-            a.x,
-            a.y,
-            a.z,
-        );
-        if crate::real::all_finite(xdot.iter()) {
-            Ok(xdot)
-        } else {
-            Err(Error::NonFinite { name: "x or u" })
-        }
+        planar::rates_3dof_sc(s, c, &nu, &a)
     }
-}
-
-/// `[R(ψ) ν; 0]` of a state `[x, y, ψ, u, v, r, …]` given `(sin ψ, cos ψ)`.
-#[inline(always)]
-fn position_rate_sc<T: Real, const N: usize>(s: T, c: T, x: &SVector<T, N>) -> SVector<T, N> {
-    let mut d = SVector::<T, N>::zeros();
-    d[0] = c * x[3] - s * x[4];
-    d[1] = s * x[3] + c * x[4];
-    d[2] = x[5];
-    d
 }
 
 /// Semi-implicit Euler from `x` with the derivative `k` at `x`: the velocity (and shaft) rows
@@ -399,13 +371,20 @@ pub const PROPELLED_INPUT_NAMES: [&str; 6] =
 /// `u = [n₁,c … n₆,c]` (rad/s; limits [`PROPELLER_N_MAX_RPM`]).
 pub const PROPELLED_SIGNATURE: Signature = Signature::plain(
     "supply_propelled",
+    &PROPELLED_STATES,
     &[
-        Quantity::new("x", "m", Role::North),
-        Quantity::new("y", "m", Role::East),
-        Quantity::new("psi", "rad", Role::Yaw),
-        Quantity::new("u", "m/s", Role::Surge),
-        Quantity::new("v", "m/s", Role::Sway),
-        Quantity::new("r", "rad/s", Role::YawRate),
+        planar::shaft_command("n1_cmd", Role::Other, 250.0, 0),
+        planar::shaft_command("n2_cmd", Role::Other, 250.0, 0),
+        planar::shaft_command("n3_cmd", Role::Other, 250.0, 0),
+        planar::shaft_command("n4_cmd", Role::Other, 250.0, 0),
+        planar::shaft_command("n5_cmd", Role::Shaft, 160.0, 1),
+        planar::shaft_command("n6_cmd", Role::Shaft, 160.0, 1),
+    ],
+    3,
+);
+const PROPELLED_STATES: [Quantity; 12] = planar::states(
+    &SURGE_SWAY_YAW,
+    &[
         Quantity::new("n1", "rad/s", Role::Other),
         Quantity::new("n2", "rad/s", Role::Other),
         Quantity::new("n3", "rad/s", Role::Other),
@@ -413,57 +392,6 @@ pub const PROPELLED_SIGNATURE: Signature = Signature::plain(
         Quantity::new("n5", "rad/s", Role::Shaft),
         Quantity::new("n6", "rad/s", Role::Shaft),
     ],
-    &[
-        InputSpec::limited(
-            "n1_cmd",
-            "rad/s",
-            Role::Other,
-            -250.0 * core::f64::consts::PI / 30.0,
-            250.0 * core::f64::consts::PI / 30.0,
-            0,
-        ),
-        InputSpec::limited(
-            "n2_cmd",
-            "rad/s",
-            Role::Other,
-            -250.0 * core::f64::consts::PI / 30.0,
-            250.0 * core::f64::consts::PI / 30.0,
-            0,
-        ),
-        InputSpec::limited(
-            "n3_cmd",
-            "rad/s",
-            Role::Other,
-            -250.0 * core::f64::consts::PI / 30.0,
-            250.0 * core::f64::consts::PI / 30.0,
-            0,
-        ),
-        InputSpec::limited(
-            "n4_cmd",
-            "rad/s",
-            Role::Other,
-            -250.0 * core::f64::consts::PI / 30.0,
-            250.0 * core::f64::consts::PI / 30.0,
-            0,
-        ),
-        InputSpec::limited(
-            "n5_cmd",
-            "rad/s",
-            Role::Shaft,
-            -160.0 * core::f64::consts::PI / 30.0,
-            160.0 * core::f64::consts::PI / 30.0,
-            1,
-        ),
-        InputSpec::limited(
-            "n6_cmd",
-            "rad/s",
-            Role::Shaft,
-            -160.0 * core::f64::consts::PI / 30.0,
-            160.0 * core::f64::consts::PI / 30.0,
-            1,
-        ),
-    ],
-    3,
 );
 
 /// Thrust coefficients `K_i` of the six propellers in N/rpm², `T_i = K_i n_i|n_i|` with `n_i`
@@ -576,7 +504,7 @@ impl<T: Real> Model<T, 12, 6> for SupplyPropelled<T> {
         w: Option<&nalgebra::Vector6<T>>,
         h: T,
     ) -> Option<Result<SVector<T, 12>>> {
-        let f = match w.map(crate::model::horizontal_force) {
+        let f = match w.map(planar::horizontal_force) {
             None => Vector3::zeros(),
             Some(Ok(f)) => f,
             Some(Err(e)) => return Some(Err(e)),
@@ -601,7 +529,7 @@ impl<T: Real> Model<T, 12, 6> for SupplyPropelled<T> {
         u: &SVector<T, 6>,
         w: &nalgebra::Vector6<T>,
     ) -> Result<SVector<T, 12>> {
-        let f = crate::model::horizontal_force(w)?;
+        let f = planar::horizontal_force(w)?;
         let (s, c) = x[2].sin_cos();
         self.derivative_sc(s, c, x, u, &f)
     }
@@ -638,10 +566,7 @@ impl<T: Real> SupplyPropelled<T> {
         let tau = self.thrust(&n) + f;
         let nu = Vector3::new(x[3], x[4], x[5]);
         let a = self.vessel.acceleration_sc(s, c, &nu, &tau);
-        let mut xdot = SVector::<T, 12>::zeros();
-        xdot[0] = c * nu.x - s * nu.y;
-        xdot[1] = s * nu.x + c * nu.y;
-        xdot[2] = nu.z;
+        let mut xdot = position_rate_sc(s, c, x);
         xdot[3] = a.x;
         xdot[4] = a.y;
         xdot[5] = a.z;
