@@ -375,10 +375,6 @@ impl<T: Real> Clarke83<T> {
 }
 
 impl<T: Real> Model<T, 6, 2> for Clarke83<T> {
-    fn signature(&self) -> Signature {
-        SIGNATURE
-    }
-
     /// `ẋ = [R(ψ) ν; ν̇]` for `x = [x, y, ψ, u, v, r]`, input `[X, δ]`.
     ///
     /// # Errors
@@ -413,6 +409,10 @@ impl<T: Real> Model<T, 6, 2> for Clarke83<T> {
 
     fn position_len(&self) -> usize {
         3
+    }
+
+    fn signature(&self) -> Signature {
+        SIGNATURE
     }
 }
 

@@ -464,18 +464,13 @@ impl<T: Real> Container<T> {
 }
 
 impl<T: Real> Model<T, 10, 2> for Container<T> {
-    fn signature(&self) -> Signature {
-        SIGNATURE
-    }
-
     /// `ẋ = [ẋ, ẏ, φ̇, ψ̇, u̇, v̇, ṗ, ṙ, δ̇, ṅ]` for `x = [x, y, φ, ψ, u, v, p, r, δ, n]`,
     /// `u = [δ_c, n_c]`.
     ///
     /// # Errors
     /// As [`Container::acceleration`].
     fn derivative(&self, _t: T, x: &SVector<T, 10>, u: &SVector<T, 2>) -> Result<SVector<T, 10>> {
-        check_finite("x", x.iter())?;
-        check_finite("u", u.iter())?;
+        planar::check_state_and_input(x, u)?;
         let a = self.acceleration(&Vector4::new(x[4], x[5], x[6], x[7]), x[2], x[8], x[9])?;
         let e = kinematics_4dof(x[2], x[3], x[4], x[5], x[6], x[7]);
         Ok(SVector::<T, 10>::from([
@@ -523,6 +518,10 @@ impl<T: Real> Model<T, 10, 2> for Container<T> {
 
     fn position_len(&self) -> usize {
         4
+    }
+
+    fn signature(&self) -> Signature {
+        SIGNATURE
     }
 }
 
@@ -653,15 +652,6 @@ impl<T: Real> LinearContainer<T> {
         .with_water_density(planar::default_water_density())
     }
 
-    planar::water_density_builder!("linear container ship", mass_matrix, Matrix3<T>);
-
-    /// The dimensional inertia `M = ½ρL³ [m'_vv L m'_vr L m'_vp; L m'_rv L² m'_rr L m'_rp;
-    /// L m'_pv L m'_pr L² m'_pp]` (kg, kg·m, kg·m²) in the order `[v, r, p]`:
-    /// `M Δ[v̇, ṙ, ṗ] = [Y, N, K]` for an external force.
-    pub fn mass_matrix(&self) -> Matrix3<T> {
-        planar::prime_mass_dimensional(&self.m_prime, self.rho, self.length, [false, true, true])
-    }
-
     /// The service speed `U₀` (m/s).
     pub fn nominal_speed(&self) -> T {
         self.u0
@@ -677,6 +667,15 @@ impl<T: Real> LinearContainer<T> {
     pub fn prime_matrices(&self) -> (&Matrix3<T>, &Matrix3<T>, &Matrix3<T>, &Vector3<T>) {
         (&self.m_prime, &self.n_prime, &self.g_prime, &self.b_prime)
     }
+
+    /// The dimensional inertia `M = ½ρL³ [m'_vv L m'_vr L m'_vp; L m'_rv L² m'_rr L m'_rp;
+    /// L m'_pv L m'_pr L² m'_pp]` (kg, kg·m, kg·m²) in the order `[v, r, p]`:
+    /// `M Δ[v̇, ṙ, ṗ] = [Y, N, K]` for an external force.
+    pub fn mass_matrix(&self) -> Matrix3<T> {
+        planar::prime_mass_dimensional(&self.m_prime, self.rho, self.length, [false, true, true])
+    }
+
+    planar::water_density_builder!("linear container ship", mass_matrix, Matrix3<T>);
 
     /// The speed `U = √(U₀² + v²)` (m/s) (MSS's second output).
     pub fn speed(&self, v: T) -> T {
@@ -702,17 +701,12 @@ impl<T: Real> LinearContainer<T> {
 }
 
 impl<T: Real> Model<T, 9, 1> for LinearContainer<T> {
-    fn signature(&self) -> Signature {
-        LINEAR_SIGNATURE
-    }
-
     /// `ẋ = [ẋ, ẏ, φ̇, ψ̇, 0, v̇, ṗ, ṙ, δ̇]` for `x = [x, y, φ, ψ, u, v, p, r, δ]`.
     ///
     /// # Errors
     /// [`Error::NonFinite`] for a non-finite state, input or derivative.
     fn derivative(&self, _t: T, x: &SVector<T, 9>, u: &SVector<T, 1>) -> Result<SVector<T, 9>> {
-        check_finite("x", x.iter())?;
-        check_finite("u", u.iter())?;
+        planar::check_state_and_input(x, u)?;
         let a = self.acceleration(
             &Vector3::new(x[5], x[7], x[6]),
             &Vector3::new(x[1], x[3], x[2]),
@@ -765,6 +759,10 @@ impl<T: Real> Model<T, 9, 1> for LinearContainer<T> {
 
     fn position_len(&self) -> usize {
         4
+    }
+
+    fn signature(&self) -> Signature {
+        LINEAR_SIGNATURE
     }
 }
 

@@ -224,17 +224,12 @@ impl<T: Real> Dsrv<T> {
 }
 
 impl<T: Real> Model<T, 5, 1> for Dsrv<T> {
-    fn signature(&self) -> Signature {
-        SIGNATURE
-    }
-
     /// `ẋ = [U₀ cos θ + w sin θ, −U₀ sin θ + w cos θ, q, ẇ, q̇]`.
     ///
     /// # Errors
     /// [`Error::NonFinite`] for a non-finite state or input.
     fn derivative(&self, _t: T, x: &SVector<T, 5>, u: &Vector1<T>) -> Result<SVector<T, 5>> {
-        check_finite("x", x.iter())?;
-        check_finite("u", u.iter())?;
+        planar::check_state_and_input(x, u)?;
         let (theta, w, q) = (x[2], x[3], x[4]);
         let (s, c) = theta.sin_cos();
         let a = self.acceleration(x, u[0]);
@@ -268,6 +263,10 @@ impl<T: Real> Model<T, 5, 1> for Dsrv<T> {
 
     fn position_len(&self) -> usize {
         3
+    }
+
+    fn signature(&self) -> Signature {
+        SIGNATURE
     }
 }
 

@@ -370,18 +370,13 @@ impl<T: Real> Mariner<T> {
 }
 
 impl<T: Real> Model<T, 7, 1> for Mariner<T> {
-    fn signature(&self) -> Signature {
-        SIGNATURE
-    }
-
     /// `ẋ = [u cos ψ − v sin ψ, u sin ψ + v cos ψ, r, u̇, v̇, ṙ, δ̇]` for
     /// `x = [x, y, ψ, u, v, r, δ]` and `u = [δ_c]`.
     ///
     /// # Errors
     /// [`Error::NonFinite`]; [`Error::OutOfRange`] if `u = v = 0`.
     fn derivative(&self, _t: T, x: &SVector<T, 7>, u: &SVector<T, 1>) -> Result<SVector<T, 7>> {
-        check_finite("x", x.iter())?;
-        check_finite("u", u.iter())?;
+        planar::check_state_and_input(x, u)?;
         let e = planar::planar_position_rate(x[2], x[3], x[4], x[5]);
         let a = self.acceleration(&Vector3::new(x[3], x[4], x[5]), x[6])?;
         let rate = self.rudder.rate(x[6], u[0]);
@@ -415,6 +410,10 @@ impl<T: Real> Model<T, 7, 1> for Mariner<T> {
 
     fn position_len(&self) -> usize {
         3
+    }
+
+    fn signature(&self) -> Signature {
+        SIGNATURE
     }
 }
 

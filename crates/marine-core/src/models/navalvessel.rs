@@ -302,10 +302,6 @@ impl<T: Real> NavalVessel<T> {
 }
 
 impl<T: Real> Model<T, 8, 4> for NavalVessel<T> {
-    fn signature(&self) -> Signature {
-        SIGNATURE
-    }
-
     /// `ẋ = [ẋ, ẏ, φ̇, ψ̇, u̇, v̇, ṗ, ṙ]` for `x = [x, y, φ, ψ, u, v, p, r]`, `u = τ_e`.
     ///
     /// # Errors
@@ -347,6 +343,10 @@ impl<T: Real> Model<T, 8, 4> for NavalVessel<T> {
 
     fn position_len(&self) -> usize {
         4
+    }
+
+    fn signature(&self) -> Signature {
+        SIGNATURE
     }
 }
 

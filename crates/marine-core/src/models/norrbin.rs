@@ -308,18 +308,13 @@ impl<T: Real> Norrbin<T> {
 }
 
 impl<T: Real> Model<T, 5, 1> for Norrbin<T> {
-    fn signature(&self) -> Signature {
-        SIGNATURE
-    }
-
     /// `ẋ = [U cos ψ, U sin ψ, r, ṙ, δ̇]` for `x = [x, y, ψ, r, δ]`, `u = [δ_c]`, `d_r = 0`.
     ///
     /// # Errors
     /// [`Error::NonFinite`] for a non-finite state or input, or a rate that overflows (the
     /// `n₃ r³` term of a yaw rate near `10¹⁰⁰` rad/s).
     fn derivative(&self, _t: T, x: &SVector<T, 5>, u: &Vector1<T>) -> Result<SVector<T, 5>> {
-        check_finite("x", x.iter())?;
-        check_finite("u", u.iter())?;
+        planar::check_state_and_input(x, u)?;
         let (s, c) = x[2].sin_cos();
         let x_dot = SVector::<T, 5>::from([
             self.speed * c,
@@ -365,13 +360,13 @@ impl<T: Real> Model<T, 5, 1> for Norrbin<T> {
     fn position_len(&self) -> usize {
         3
     }
+
+    fn signature(&self) -> Signature {
+        SIGNATURE
+    }
 }
 
 impl<T: Real> Model<T, 7, 1> for Norrbin<T> {
-    fn signature(&self) -> Signature {
-        MANEUVERING_SIGNATURE
-    }
-
     /// The maneuvering form, `x = [x, y, ψ, u, v, r, δ]`, `u = [δ_c]`:
     /// `ẋ = [u cos ψ − v sin ψ, u sin ψ + v cos ψ, r, 0, 0, ṙ, δ̇]` with `ṙ`, `δ̇` as in the
     /// 5-state form. The heading model has no surge or sway dynamics: `u` and `v` keep their
@@ -381,8 +376,7 @@ impl<T: Real> Model<T, 7, 1> for Norrbin<T> {
     /// # Errors
     /// As the 5-state form.
     fn derivative(&self, _t: T, x: &SVector<T, 7>, u: &Vector1<T>) -> Result<SVector<T, 7>> {
-        check_finite("x", x.iter())?;
-        check_finite("u", u.iter())?;
+        planar::check_state_and_input(x, u)?;
         let e = planar::planar_position_rate(x[2], x[3], x[4], x[5]);
         let x_dot = SVector::<T, 7>::from([
             e[0],
@@ -419,6 +413,10 @@ impl<T: Real> Model<T, 7, 1> for Norrbin<T> {
 
     fn position_len(&self) -> usize {
         3
+    }
+
+    fn signature(&self) -> Signature {
+        MANEUVERING_SIGNATURE
     }
 }
 

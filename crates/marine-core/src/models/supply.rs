@@ -257,10 +257,6 @@ impl<T: Real> Supply<T> {
 }
 
 impl<T: Real> Model<T, 6, 3> for Supply<T> {
-    fn signature(&self) -> Signature {
-        SIGNATURE
-    }
-
     /// `ẋ = [R(ψ) ν; ν̇]` for `x = [x, y, ψ, u, v, r]`, `u = τ = [X, Y, N]`.
     ///
     /// # Errors
@@ -321,6 +317,10 @@ impl<T: Real> Model<T, 6, 3> for Supply<T> {
 
     fn position_len(&self) -> usize {
         3
+    }
+
+    fn signature(&self) -> Signature {
+        SIGNATURE
     }
 }
 
@@ -480,10 +480,6 @@ impl<T: Real> SupplyPropelled<T> {
 }
 
 impl<T: Real> Model<T, 12, 6> for SupplyPropelled<T> {
-    fn signature(&self) -> Signature {
-        PROPELLED_SIGNATURE
-    }
-
     /// `ẋ = [R(ψ) ν; ν̇; (sat(n_c) − n)/T_n]`.
     ///
     /// # Errors
@@ -547,6 +543,10 @@ impl<T: Real> Model<T, 12, 6> for SupplyPropelled<T> {
 
     fn position_len(&self) -> usize {
         3
+    }
+
+    fn signature(&self) -> Signature {
+        PROPELLED_SIGNATURE
     }
 }
 

@@ -402,18 +402,13 @@ impl<T: Real> Tanker<T> {
 }
 
 impl<T: Real> Model<T, 8, 2> for Tanker<T> {
-    fn signature(&self) -> Signature {
-        SIGNATURE
-    }
-
     /// `ẋ = [u cos ψ − v sin ψ, u sin ψ + v cos ψ, r, u̇, v̇, ṙ, δ̇, ṅ]` for
     /// `x = [x, y, ψ, u, v, r, δ, n]`, `u = [δ_c, n_c]`.
     ///
     /// # Errors
     /// As [`Tanker::acceleration`].
     fn derivative(&self, _t: T, x: &SVector<T, 8>, u: &SVector<T, 2>) -> Result<SVector<T, 8>> {
-        check_finite("x", x.iter())?;
-        check_finite("u", u.iter())?;
+        planar::check_state_and_input(x, u)?;
         let a = self.acceleration(&Vector3::new(x[3], x[4], x[5]), x[6], x[7])?;
         let e = planar::planar_position_rate(x[2], x[3], x[4], x[5]);
         let (rudder, shaft) = (
@@ -459,6 +454,10 @@ impl<T: Real> Model<T, 8, 2> for Tanker<T> {
 
     fn position_len(&self) -> usize {
         3
+    }
+
+    fn signature(&self) -> Signature {
+        SIGNATURE
     }
 }
 
