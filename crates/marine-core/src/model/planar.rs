@@ -206,18 +206,15 @@ pub(crate) fn checked_position_rate<T: Real, const N: usize>(
     Ok(position_rate_sc(s, c, x))
 }
 
-/// Checks that the state `x` and the input `u` are finite.
-///
-/// # Errors
-/// [`Error::NonFinite`] naming `x` or `u`.
-#[inline]
-pub(crate) fn check_state_and_input<T: Real, const NX: usize, const NU: usize>(
-    x: &SVector<T, NX>,
-    u: &SVector<T, NU>,
-) -> Result<()> {
-    check_finite("x", x.iter())?;
-    check_finite("u", u.iter())
+/// Returns [`Error::NonFinite`] naming `x` or `u` unless the state `x` and the input `u` are
+/// finite (in a function returning [`Result`]; the two checks written out, as before).
+macro_rules! check_state_and_input {
+    ($x:expr, $u:expr) => {
+        crate::error::check_finite("x", $x.iter())?;
+        crate::error::check_finite("u", $u.iter())?;
+    };
 }
+pub(crate) use check_state_and_input;
 
 /// 4-DOF kinematics `[ẋ, ẏ, φ̇, ψ̇]` at `θ = 0`, `q = 0`: `ẋ = u cos ψ − v cos φ sin ψ`,
 /// `ẏ = u sin ψ + v cos φ cos ψ`, `φ̇ = p`, `ψ̇ = r cos φ` (m/s, rad/s).

@@ -470,7 +470,7 @@ impl<T: Real> Model<T, 10, 2> for Container<T> {
     /// # Errors
     /// As [`Container::acceleration`].
     fn derivative(&self, _t: T, x: &SVector<T, 10>, u: &SVector<T, 2>) -> Result<SVector<T, 10>> {
-        planar::check_state_and_input(x, u)?;
+        planar::check_state_and_input!(x, u);
         let a = self.acceleration(&Vector4::new(x[4], x[5], x[6], x[7]), x[2], x[8], x[9])?;
         let e = kinematics_4dof(x[2], x[3], x[4], x[5], x[6], x[7]);
         Ok(SVector::<T, 10>::from([
@@ -706,7 +706,7 @@ impl<T: Real> Model<T, 9, 1> for LinearContainer<T> {
     /// # Errors
     /// [`Error::NonFinite`] for a non-finite state, input or derivative.
     fn derivative(&self, _t: T, x: &SVector<T, 9>, u: &SVector<T, 1>) -> Result<SVector<T, 9>> {
-        planar::check_state_and_input(x, u)?;
+        planar::check_state_and_input!(x, u);
         let a = self.acceleration(
             &Vector3::new(x[5], x[7], x[6]),
             &Vector3::new(x[1], x[3], x[2]),

@@ -376,7 +376,7 @@ impl<T: Real> Model<T, 7, 1> for Mariner<T> {
     /// # Errors
     /// [`Error::NonFinite`]; [`Error::OutOfRange`] if `u = v = 0`.
     fn derivative(&self, _t: T, x: &SVector<T, 7>, u: &SVector<T, 1>) -> Result<SVector<T, 7>> {
-        planar::check_state_and_input(x, u)?;
+        planar::check_state_and_input!(x, u);
         let e = planar::planar_position_rate(x[2], x[3], x[4], x[5]);
         let a = self.acceleration(&Vector3::new(x[3], x[4], x[5]), x[6])?;
         let rate = self.rudder.rate(x[6], u[0]);

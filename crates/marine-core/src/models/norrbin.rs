@@ -314,7 +314,7 @@ impl<T: Real> Model<T, 5, 1> for Norrbin<T> {
     /// [`Error::NonFinite`] for a non-finite state or input, or a rate that overflows (the
     /// `n₃ r³` term of a yaw rate near `10¹⁰⁰` rad/s).
     fn derivative(&self, _t: T, x: &SVector<T, 5>, u: &Vector1<T>) -> Result<SVector<T, 5>> {
-        planar::check_state_and_input(x, u)?;
+        planar::check_state_and_input!(x, u);
         let (s, c) = x[2].sin_cos();
         let x_dot = SVector::<T, 5>::from([
             self.speed * c,
@@ -376,7 +376,7 @@ impl<T: Real> Model<T, 7, 1> for Norrbin<T> {
     /// # Errors
     /// As the 5-state form.
     fn derivative(&self, _t: T, x: &SVector<T, 7>, u: &Vector1<T>) -> Result<SVector<T, 7>> {
-        planar::check_state_and_input(x, u)?;
+        planar::check_state_and_input!(x, u);
         let e = planar::planar_position_rate(x[2], x[3], x[4], x[5]);
         let x_dot = SVector::<T, 7>::from([
             e[0],

@@ -408,15 +408,18 @@ impl<T: Real> Model<T, 8, 2> for Tanker<T> {
     /// # Errors
     /// As [`Tanker::acceleration`].
     fn derivative(&self, _t: T, x: &SVector<T, 8>, u: &SVector<T, 2>) -> Result<SVector<T, 8>> {
-        planar::check_state_and_input(x, u)?;
+        planar::check_state_and_input!(x, u);
         let a = self.acceleration(&Vector3::new(x[3], x[4], x[5]), x[6], x[7])?;
         let e = planar::planar_position_rate(x[2], x[3], x[4], x[5]);
-        let (rudder, shaft) = (
+        Ok(SVector::<T, 8>::from([
+            e[0],
+            e[1],
+            e[2],
+            a[0],
+            a[1],
+            a[2],
             self.rudder.rate(x[6], u[0]),
             self.shaft_acceleration(x[7], u[1]),
-        );
-        Ok(SVector::<T, 8>::from([
-            e[0], e[1], e[2], a[0], a[1], a[2], rudder, shaft,
         ]))
     }
 
