@@ -145,6 +145,34 @@ where
     Ok(m)
 }
 
+/// Implements [`Cast`] for a 6-DOF model type `$ty<T>` that is a [`Vessel`] in its own
+/// environment: `cast` is the block given (with `self` the model, `T` and `S` the two scalars),
+/// [`Cast::current`] is [`vessel_current`] and [`Cast::cast_in_current`] is
+/// [`vessel_cast_in_current`] (the cast, then [`Vessel::set_current`]), the same for every vessel.
+macro_rules! vessel_cast {
+    ($(#[$doc:meta])* $ty:ident, |$this:ident| $body:block) => {
+        $(#[$doc])*
+        impl<T: $crate::real::Real> $crate::model::Cast for $ty<T> {
+            type On<S: $crate::real::Real> = $ty<S>;
+
+            fn cast<S: $crate::real::Real>(&$this) -> $crate::error::Result<$ty<S>> $body
+
+            fn current(&self) -> Option<$crate::environment::Current<f64>> {
+                $crate::model::vessel_current(self)
+            }
+
+            fn cast_in_current<S: $crate::real::Real>(
+                &self,
+                current: $crate::environment::Current<S>,
+            ) -> $crate::error::Result<$ty<S>> {
+                $crate::model::vessel_cast_in_current(self, current)
+            }
+        }
+    };
+}
+
+pub(crate) use vessel_cast;
+
 macro_rules! form_cast {
     ($form:ident) => {
         /// The form of the vessel cast to `S` ([`Cast`] of the vessel).

@@ -595,7 +595,67 @@ pub(crate) use vessel_forms;
 /// constant and `M`, `M⁻¹` and the environment in the fields `m`, `m_inv` and `env` (every 6-DOF
 /// library model): `signature`, `mass_matrix`, `inverse_mass_matrix`, `environment`,
 /// `set_current`.
+///
+/// `vessel_accessors!(inherent: name, …)` writes instead the inherent getters of the same
+/// fields, documented once here, for the names listed (each may carry more doc lines before
+/// it): `environment` (`&self.env`), `mass_matrix` (`&self.m`, `M = M_RB + M_A`),
+/// `rigid_body_mass_matrix` (`&self.m_rb`), `added_mass_matrix` (`&self.m_a`), `weight`
+/// (`self.weight`, `W = m g`), `damping_matrix` (`&self.d`) and `restoring_matrix`
+/// (`&self.g`). They return references where the [`Vessel`] methods of the same names return
+/// values, and take precedence over them in method calls.
 macro_rules! vessel_accessors {
+    (inherent: $($(#[$doc:meta])* $name:ident),+ $(,)?) => {
+        $($crate::model::vessel_accessors!(@getter $(#[$doc])* $name);)+
+    };
+    (@getter $(#[$doc:meta])* environment) => {
+        /// The environment (density, gravity, viscosity, depth, current) the model was built with.
+        $(#[$doc])*
+        pub fn environment(&self) -> &$crate::Environment<T> {
+            &self.env
+        }
+    };
+    (@getter $(#[$doc:meta])* mass_matrix) => {
+        /// The constant system inertia matrix `M = M_RB + M_A` about the CO (kg, kg·m, kg·m²).
+        $(#[$doc])*
+        pub fn mass_matrix(&self) -> &nalgebra::Matrix6<T> {
+            &self.m
+        }
+    };
+    (@getter $(#[$doc:meta])* rigid_body_mass_matrix) => {
+        /// The rigid-body mass matrix `M_RB` about the CO (kg, kg·m, kg·m²).
+        $(#[$doc])*
+        pub fn rigid_body_mass_matrix(&self) -> &nalgebra::Matrix6<T> {
+            &self.m_rb
+        }
+    };
+    (@getter $(#[$doc:meta])* added_mass_matrix) => {
+        /// The added-mass matrix `M_A = −[X_u̇ … ; … ; N_ṙ]` about the CO (kg, kg·m, kg·m²).
+        $(#[$doc])*
+        pub fn added_mass_matrix(&self) -> &nalgebra::Matrix6<T> {
+            &self.m_a
+        }
+    };
+    (@getter $(#[$doc:meta])* weight) => {
+        /// The weight `W = m g` (N); the vehicle is neutrally buoyant, `B = W`.
+        $(#[$doc])*
+        pub fn weight(&self) -> T {
+            self.weight
+        }
+    };
+    (@getter $(#[$doc:meta])* damping_matrix) => {
+        /// The linear damping matrix `D` about the CO (kg/s, kg·m/s, kg·m²/s).
+        $(#[$doc])*
+        pub fn damping_matrix(&self) -> &nalgebra::Matrix6<T> {
+            &self.d
+        }
+    };
+    (@getter $(#[$doc:meta])* restoring_matrix) => {
+        /// The linear restoring matrix `G` about the CO (N/m, N·m/rad).
+        $(#[$doc])*
+        pub fn restoring_matrix(&self) -> &nalgebra::Matrix6<T> {
+            &self.g
+        }
+    };
     ($sig:expr) => {
         fn signature(&self) -> $crate::model::VesselSignature {
             $sig

@@ -48,6 +48,7 @@ mod signature;
 pub(crate) mod testing;
 mod vessel;
 
+pub(crate) use cast::vessel_cast;
 pub use cast::{Cast, environment_in_current, recast, vessel_cast_in_current, vessel_current};
 #[cfg(all(feature = "alloc", feature = "linearize"))]
 #[cfg_attr(docsrs, doc(cfg(feature = "linearize")))]

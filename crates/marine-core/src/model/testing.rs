@@ -4,7 +4,7 @@
 
 use nalgebra::{Const, Matrix3, SVector, Vector3, Vector6};
 
-use super::{AttitudeForm, Body, Euler, Model, Vessel, vessel_derivative};
+use super::{AttitudeForm, Body, Euler, Model, Quaternion, Vessel, vessel_derivative};
 use crate::environment::Current;
 use crate::error::Result;
 use crate::integrators::{OdeSystem, semi_implicit_euler};
@@ -187,4 +187,205 @@ pub(crate) fn check_vessel<V, const NE: usize, const NQ: usize, const NU: usize>
             }
         }
     }
+}
+
+/// The quaternion form `[p; q(Θ); ν; x_act]` (`NQ = NE + 1` states) of the Euler-angle state
+/// `x = [p; Θ; ν; x_act]`, with `q(Θ)` the unit quaternion of the zyx angles (scalar first).
+pub(crate) fn to_quaternion_state<const NE: usize, const NQ: usize>(
+    x: &SVector<f64, NE>,
+) -> SVector<f64, NQ> {
+    assert_eq!(NQ, NE + 1, "the quaternion form has one state more");
+    let q = quaternion::from_euler(&Vector3::new(x[3], x[4], x[5]));
+    let mut xq = SVector::<f64, NQ>::zeros();
+    xq.fixed_rows_mut::<3>(0).copy_from(&x.fixed_rows::<3>(0));
+    xq.fixed_rows_mut::<4>(3)
+        .copy_from(&quaternion::to_array(&q));
+    xq.as_mut_slice()[7..].copy_from_slice(&x.as_slice()[6..]);
+    xq
+}
+
+/// A draw uniform in the box `[lo_i, hi_i)`, component by component in order.
+pub(crate) fn uniform_in<const N: usize>(
+    rng: &mut Rng,
+    bounds: &[(f64, f64); N],
+) -> SVector<f64, N> {
+    SVector::<f64, N>::from_fn(|i, _| rng.uniform(bounds[i].0, bounds[i].1))
+}
+
+/// What the shared checks of one 6-DOF model ([`check_vessel_case`]) need: the random inputs
+/// and actuator states to draw, the current and speed of [`check_vessel`], one general state
+/// and input for the pointwise checks, and the tolerance on `ν̇` between the two forms.
+pub(crate) struct VesselCase<const NE: usize, const NU: usize> {
+    /// Typical surge speed (m/s).
+    pub(crate) speed: f64,
+    /// The current of the checks with a current.
+    pub(crate) current: Current<f64>,
+    /// The box `(lo, hi)` of each random input.
+    pub(crate) inputs: [(f64, f64); NU],
+    /// The box `(lo, hi)` of each random actuator state (the states after `[η; ν]`).
+    pub(crate) actuators: Vec<(f64, f64)>,
+    /// A general Euler-angle state `x = [η; ν; x_act]` and input for the pointwise checks.
+    pub(crate) x: SVector<f64, NE>,
+    pub(crate) u: SVector<f64, NU>,
+    /// The absolute tolerance on `ν̇` and the actuator rates between the two forms (the
+    /// relative one is `1e-12`).
+    pub(crate) epsilon: f64,
+}
+
+/// The checks every 6-DOF model passes, on `vessel`:
+/// * [`check_vessel`] at 50 random states drawn from `case` (the identity
+///   `M ν̇ + C + D + g = τ + τ_c + w`, `M M⁻¹ = I`, feedback linearisation, both forms, the
+///   fused steps), in the vessel's own current and then in `case.current`;
+/// * the views `Euler`/`Quaternion` and the direct `Model` impls are one model (bit for bit);
+/// * in `case.current`, the Euler and quaternion derivatives at `case.x` agree: `ν̇` and the
+///   actuator rates (`case.epsilon`, relative `1e-12`), `ṗ` (`1e-12`), and `q̇ = T(q) ω`
+///   (`1e-14`).
+pub(crate) fn check_vessel_case<V, const NE: usize, const NQ: usize, const NU: usize>(
+    vessel: &mut V,
+    case: &VesselCase<NE, NU>,
+) where
+    V: Vessel<f64> + Model<f64, NE, NU> + Model<f64, NQ, NU>,
+{
+    assert_eq!(case.actuators.len() + 12, NE, "one box per actuator state");
+    check_vessel::<V, NE, NQ, NU>(
+        vessel,
+        case.current,
+        case.speed,
+        50,
+        |r| uniform_in(r, &case.inputs),
+        |r, a| {
+            for (v, (lo, hi)) in a.iter_mut().zip(&case.actuators) {
+                *v = r.uniform(*lo, *hi);
+            }
+        },
+    );
+    let (x, u) = (&case.x, &case.u);
+    let xq = to_quaternion_state::<NE, NQ>(x);
+    // The views and the direct impls are one model.
+    let fe = Model::<f64, NE, NU>::derivative(&*vessel, 0.0, x, u).unwrap();
+    let fq = Model::<f64, NQ, NU>::derivative(&*vessel, 0.0, &xq, u).unwrap();
+    let euler_view = Euler::<&V, NE, NU>::new_unchecked(&*vessel);
+    assert_eq!(euler_view.derivative(0.0, x, u).unwrap(), fe);
+    let quaternion_view = Quaternion::<&V, NQ, NU>::new_unchecked(&*vessel);
+    assert_eq!(quaternion_view.derivative(0.0, &xq, u).unwrap(), fq);
+    // The Euler and quaternion derivatives agree (the vessel is in `case.current` now).
+    for i in 0..NE - 6 {
+        approx::assert_relative_eq!(
+            fe[6 + i],
+            fq[7 + i],
+            epsilon = case.epsilon,
+            max_relative = 1e-12
+        );
+    }
+    for i in 0..3 {
+        approx::assert_relative_eq!(fe[i], fq[i], epsilon = 1e-12);
+    }
+    // q̇ is consistent with the Euler-angle rates: T(q) ω from the same ω.
+    let q = quaternion::from_euler(&Vector3::new(x[3], x[4], x[5]));
+    let omega = Vector3::new(x[9], x[10], x[11]);
+    let qd = quaternion::derivative(&q, &omega);
+    approx::assert_relative_eq!(fq.fixed_rows::<4>(3).into_owned(), qd, epsilon = 1e-14);
+}
+
+/// Asserts the state names of both forms and the input names of the signature.
+pub(crate) fn check_names<M, const NE: usize, const NQ: usize, const NU: usize>(
+    model: &M,
+    euler_names: &[&str],
+    quaternion_names: &[&str],
+    input_names: &[&str],
+) where
+    M: Model<f64, NE, NU> + Model<f64, NQ, NU>,
+{
+    let sig = Model::<f64, NE, NU>::signature(model);
+    let names: Vec<&str> = sig.states().map(|q| q.name).collect();
+    assert_eq!(names, euler_names);
+    let names: Vec<&str> = Model::<f64, NQ, NU>::signature(model)
+        .states()
+        .map(|q| q.name)
+        .collect();
+    assert_eq!(names, quaternion_names);
+    let inputs: Vec<&str> = sig.inputs.iter().map(|s| s.quantity.name).collect();
+    assert_eq!(inputs, input_names);
+}
+
+/// Asserts that each input `i` of `steps` (set to the value given, and the actuator state
+/// `x[12 + i]` with it where the model has actuator states) changes the derivative at `(x0, u0)`
+/// in the direction of the signature's sign: a rudder `ṙ`, a stern or bow plane `q̇`, a shaft
+/// `u̇`.
+pub(crate) fn check_input_signs<M, const NE: usize, const NU: usize>(
+    model: &M,
+    x0: &SVector<f64, NE>,
+    u0: &SVector<f64, NU>,
+    steps: &[(usize, f64)],
+) where
+    M: Model<f64, NE, NU>,
+{
+    use super::Role;
+    let sig = model.signature();
+    let rates = |i: usize, v: f64| {
+        let mut x = *x0;
+        if NE > 12 {
+            x[12 + i] = v;
+        }
+        let mut u = *u0;
+        u[i] = v;
+        model.derivative(0.0, &x, &u).unwrap()
+    };
+    let base = model.derivative(0.0, x0, u0).unwrap();
+    for &(i, v) in steps {
+        let spec = &sig.inputs[i];
+        let f = rates(i, v);
+        let effect = match spec.quantity.role {
+            Role::Rudder => f[11] - base[11],
+            Role::SternPlane | Role::BowPlane => f[10] - base[10],
+            Role::Shaft => f[6] - base[6],
+            role => panic!("input {i}: no sign check for {role:?}"),
+        };
+        assert!(
+            effect * f64::from(spec.sign) > 0.0,
+            "input {i}: effect {effect}, sign {}",
+            spec.sign
+        );
+    }
+}
+
+/// Simulates `model` from the Euler state `x0` and from its quaternion form under the constant
+/// input `u` (RK4, `steps` steps of `h` s), asserts that the end states agree (positions to
+/// `position_tol` m, angles to `1e-9` rad, velocities to `1e-8`) and returns the Euler one.
+pub(crate) fn check_same_trajectory<M, const NE: usize, const NQ: usize, const NU: usize>(
+    model: &M,
+    x0: &SVector<f64, NE>,
+    u: &SVector<f64, NU>,
+    h: f64,
+    steps: usize,
+    position_tol: f64,
+) -> SVector<f64, NE>
+where
+    M: Model<f64, NE, NU> + Model<f64, NQ, NU>,
+{
+    use crate::integrators::FixedStep;
+    use crate::simulation::simulate;
+    let xq0 = to_quaternion_state::<NE, NQ>(x0);
+    let inputs = vec![*u; steps];
+    let mut oe = vec![SVector::<f64, NE>::zeros(); steps + 1];
+    let mut oq = vec![SVector::<f64, NQ>::zeros(); steps + 1];
+    simulate(model, FixedStep::Rk4, 0.0, h, x0, &inputs, &mut oe).unwrap();
+    simulate(model, FixedStep::Rk4, 0.0, h, &xq0, &inputs, &mut oq).unwrap();
+    let (e, q) = (oe[steps], oq[steps]);
+    let th = quaternion::to_euler(
+        &quaternion::from_array(&nalgebra::Vector4::new(q[3], q[4], q[5], q[6])).unwrap(),
+    );
+    for i in 0..3 {
+        assert!(
+            (e[i] - q[i]).abs() < position_tol,
+            "position {i}: {} vs {}",
+            e[i],
+            q[i]
+        );
+        assert!((e[3 + i] - th[i]).abs() < 1e-9, "angle {i}");
+    }
+    for i in 0..6 {
+        assert!((e[6 + i] - q[7 + i]).abs() < 1e-8, "velocity {i}");
+    }
+    e
 }

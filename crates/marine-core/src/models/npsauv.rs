@@ -61,7 +61,7 @@ use nalgebra::{Matrix2x4, Matrix3, Matrix6, SVector, Vector3, Vector6};
 use crate::error::{Error, Result, check_finite};
 use crate::model::{
     Body, Forces, InputSpec, Quantity, Role, Vessel, VesselSignature, vessel_accessors,
-    vessel_forms,
+    vessel_cast, vessel_forms,
 };
 use crate::real::{Real, cst};
 use crate::restoring::restoring_rotation;
@@ -331,26 +331,14 @@ impl<T: Real> NpsAuv<T> {
         })
     }
 
-    /// The environment the model was built with.
-    pub fn environment(&self) -> &Environment<T> {
-        &self.env
-    }
-
-    /// The constant mass matrix `M = M_RB + M_A` about the CO (kg, kg·m, kg·m²); MSS:
-    /// `[~,~,M] = npsauv()`.
-    pub fn mass_matrix(&self) -> &Matrix6<T> {
-        &self.m
-    }
-
-    /// The rigid-body mass matrix `M_RB` about the CO.
-    pub fn rigid_body_mass_matrix(&self) -> &Matrix6<T> {
-        &self.m_rb
-    }
-
-    /// The added-mass matrix `M_A = ½ρL³ T⁻¹ (−[X_u̇ …; …; N_ṙ]) T⁻¹`, `T⁻¹ = diag(1,1,1,L,L,L)`.
-    pub fn added_mass_matrix(&self) -> &Matrix6<T> {
-        &self.m_a
-    }
+    vessel_accessors!(inherent:
+        environment,
+        /// MSS: `[~,~,M] = npsauv()`.
+        mass_matrix,
+        rigid_body_mass_matrix,
+        /// Here `M_A = ½ρL³ T⁻¹ (−[X_u̇ …; …; N_ṙ]) T⁻¹`, `T⁻¹ = diag(1,1,1,L,L,L)`.
+        added_mass_matrix,
+    );
 
     /// The weight `W = B = 53 400 N` and the mass `m = W/g` (kg).
     pub fn weight_and_mass(&self) -> (T, T) {
@@ -634,35 +622,22 @@ impl<T: Real> Vessel<T> for NpsAuv<T> {
 
 vessel_forms!(NpsAuv, SIGNATURE, inputs = 5, euler = 17, quaternion = 18);
 
-/// The NPS AUV II on another scalar: [`NpsAuv::new`] in the cast environment (the model has no other parameters).
-impl<T: Real> crate::model::Cast for NpsAuv<T> {
-    type On<S: Real> = NpsAuv<S>;
-
-    fn cast<S: Real>(&self) -> Result<NpsAuv<S>> {
-        NpsAuv::new(crate::model::Cast::cast(self.environment())?)
-    }
-
-    fn current(&self) -> Option<crate::environment::Current<f64>> {
-        crate::model::vessel_current(self)
-    }
-
-    fn cast_in_current<S: Real>(
-        &self,
-        current: crate::environment::Current<S>,
-    ) -> Result<NpsAuv<S>> {
-        crate::model::vessel_cast_in_current(self, current)
-    }
-}
+vessel_cast!(
+    /// The NPS AUV II on another scalar: [`NpsAuv::new`] in the cast environment (the model has no other parameters).
+    NpsAuv,
+    |self| { NpsAuv::new(crate::model::Cast::cast(self.environment())?) }
+);
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::integrators::FixedStep;
-    use crate::kinematics::quaternion;
     use crate::model::Model;
+    use crate::model::testing::{
+        VesselCase, check_input_signs, check_names, check_vessel_case, to_quaternion_state,
+    };
     use crate::simulation::simulate;
     use approx::assert_relative_eq;
-    use nalgebra::UnitQuaternion;
 
     const RPM: f64 = 2.0 * core::f64::consts::PI / 60.0;
 
@@ -692,107 +667,54 @@ mod tests {
         ])
     }
 
-    fn to_quaternion(x: &SVector<f64, 17>) -> SVector<f64, 18> {
-        let q = quaternion::to_array(&UnitQuaternion::from_euler_angles(x[3], x[4], x[5]));
-        let mut xq = SVector::<f64, 18>::zeros();
-        xq.fixed_rows_mut::<3>(0).copy_from(&x.fixed_rows::<3>(0));
-        xq.fixed_rows_mut::<4>(3).copy_from(&q);
-        xq.fixed_rows_mut::<11>(7).copy_from(&x.fixed_rows::<11>(6));
-        xq
-    }
-
     fn cmd(v: [f64; 5]) -> SVector<f64, 5> {
         SVector::<f64, 5>::from_column_slice(&v)
     }
 
     #[test]
-    fn euler_and_quaternion_agree() {
-        let env = Environment {
+    fn shared_vessel_checks_with_a_current() {
+        let mut m = auv();
+        let fin = 20f64.to_radians();
+        let case = VesselCase {
+            speed: 2.0,
             current: crate::Current {
-                speed: 0.4,
-                direction: 1.0,
+                speed: 0.5,
+                direction: 2.0,
                 vertical: 0.05,
             },
-            ..Default::default()
+            inputs: [
+                (-1.2 * fin, 1.2 * fin),
+                (-1.2 * fin, 1.2 * fin),
+                (-1.2 * fin, 1.2 * fin),
+                (-1.2 * fin, 1.2 * fin),
+                (300.0 * RPM, 1600.0 * RPM),
+            ],
+            actuators: vec![
+                (-fin, fin),
+                (-fin, fin),
+                (-fin, fin),
+                (-fin, fin),
+                (300.0 * RPM, 1500.0 * RPM),
+            ],
+            x: state(),
+            u: cmd([0.1, -0.05, 0.02, 0.03, 800.0 * RPM]),
+            epsilon: 1e-12,
         };
-        let m = NpsAuv::new(env).unwrap();
-        let x = state();
-        let xq = to_quaternion(&x);
-        let u = cmd([0.1, -0.05, 0.02, 0.03, 800.0 * RPM]);
-        let fe = Model::<f64, 17, 5>::derivative(&m, 0.0, &x, &u).unwrap();
-        let fq = Model::<f64, 18, 5>::derivative(&m, 0.0, &xq, &u).unwrap();
-        for i in 0..11 {
-            assert_relative_eq!(fe[6 + i], fq[7 + i], epsilon = 1e-12, max_relative = 1e-12);
-        }
-        for i in 0..3 {
-            assert_relative_eq!(fe[i], fq[i], epsilon = 1e-12);
-        }
-    }
-
-    #[test]
-    fn terms_satisfy_the_equations_of_motion_with_a_current() {
-        let mut m = auv();
-        let current = crate::Current {
-            speed: 0.5,
-            direction: 2.0,
-            vertical: 0.05,
-        };
-        let fin = 20f64.to_radians();
-        crate::model::testing::check_vessel::<_, 17, 18, 5>(
-            &mut m,
-            current,
-            2.0,
-            50,
-            |r| {
-                SVector::<f64, 5>::from_fn(|i, _| {
-                    if i < 4 {
-                        r.uniform(-1.2 * fin, 1.2 * fin)
-                    } else {
-                        r.uniform(300.0, 1600.0) * RPM
-                    }
-                })
-            },
-            |r, a| {
-                for (i, v) in a.iter_mut().enumerate() {
-                    *v = if i < 4 {
-                        r.uniform(-fin, fin)
-                    } else {
-                        r.uniform(300.0, 1500.0) * RPM
-                    };
-                }
-            },
-        );
-        // The views and the direct impls are one model.
-        let x = state();
-        let u = cmd([0.1, -0.05, 0.02, 0.03, 800.0 * RPM]);
-        assert_eq!(
-            m.euler().derivative(0.0, &x, &u).unwrap(),
-            Model::<f64, 17, 5>::derivative(&m, 0.0, &x, &u).unwrap()
-        );
-        let xq = to_quaternion(&x);
-        assert_eq!(
-            m.quaternion().derivative(0.0, &xq, &u).unwrap(),
-            Model::<f64, 18, 5>::derivative(&m, 0.0, &xq, &u).unwrap()
-        );
+        check_vessel_case::<_, 17, 18, 5>(&mut m, &case);
     }
 
     #[test]
     fn signature_names_limits_and_signs() {
         use crate::model::Role;
         let m = auv();
+        check_names::<_, 17, 18, 5>(
+            &m,
+            &STATE_NAMES_EULER,
+            &STATE_NAMES_QUATERNION,
+            &INPUT_NAMES,
+        );
         let sig = m.euler().signature();
         assert_eq!(sig.n_x(), 17);
-        let names: Vec<&str> = sig.states().map(|q| q.name).collect();
-        assert_eq!(names, STATE_NAMES_EULER);
-        let names: Vec<&str> = m
-            .quaternion()
-            .signature()
-            .states()
-            .map(|q| q.name)
-            .collect();
-        assert_eq!(names, STATE_NAMES_QUATERNION);
-        let inputs: Vec<&str> = sig.inputs.iter().map(|s| s.quantity.name).collect();
-        assert_eq!(inputs, INPUT_NAMES);
         assert_eq!(sig.state_index(Role::Shaft), Some(16));
         assert_eq!(sig.input_index(Role::BowPlane), Some(2));
         for (s, lim) in sig.inputs.iter().zip(m.actuator_limits().iter()) {
@@ -805,29 +727,9 @@ mod tests {
         let mut x0 = SVector::<f64, 17>::zeros();
         x0[6] = 2.0;
         x0[16] = 800.0 * RPM;
-        let rates = |i: usize, v: f64| {
-            let mut x = x0;
-            x[12 + i] = v;
-            let mut u = cmd([0.0, 0.0, 0.0, 0.0, 800.0 * RPM]);
-            u[i] = v;
-            Model::<f64, 17, 5>::derivative(&m, 0.0, &x, &u).unwrap()
-        };
-        let base = rates(4, 800.0 * RPM);
-        for (i, spec) in sig.inputs.iter().enumerate() {
-            let step = if i < 4 { 0.1 } else { 1000.0 * RPM };
-            let f = rates(i, step);
-            let effect = match spec.quantity.role {
-                Role::Rudder => f[11] - base[11],
-                Role::SternPlane | Role::BowPlane => f[10] - base[10],
-                Role::Shaft => f[6] - base[6],
-                _ => unreachable!(),
-            };
-            assert!(
-                effect * f64::from(spec.sign) > 0.0,
-                "input {i}: effect {effect}, sign {}",
-                spec.sign
-            );
-        }
+        let u0 = cmd([0.0, 0.0, 0.0, 0.0, 800.0 * RPM]);
+        let steps = [(0, 0.1), (1, 0.1), (2, 0.1), (3, 0.1), (4, 1000.0 * RPM)];
+        check_input_signs(&m.euler(), &x0, &u0, &steps);
     }
 
     /// The rigid-body terms on the right-hand side as npsauv.m writes them, with MSS's signs
@@ -946,7 +848,10 @@ mod tests {
         assert_eq!(b[(0, 0)], 0.0);
         assert!(b[(1, 0)] < 0.0);
         assert_relative_eq!(m.speed(&state()), (4.0f64 + 0.01 + 0.0025).sqrt());
-        assert_relative_eq!(m.speed(&to_quaternion(&state())), m.speed(&state()));
+        assert_relative_eq!(
+            m.speed(&to_quaternion_state::<17, 18>(&state())),
+            m.speed(&state())
+        );
     }
 
     #[test]
@@ -965,7 +870,7 @@ mod tests {
         let mut x = state();
         x[15] = f64::NAN;
         assert!(Model::<f64, 17, 5>::derivative(&m, 0.0, &x, &u).is_err());
-        let mut xq = to_quaternion(&state());
+        let mut xq = to_quaternion_state::<17, 18>(&state());
         xq[3] *= 2.0;
         assert!(Model::<f64, 18, 5>::derivative(&m, 0.0, &xq, &u).is_err());
         let bad = Environment {

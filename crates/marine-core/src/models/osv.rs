@@ -55,7 +55,8 @@ use crate::damping::{Hydrostatics, linear_damping_from_time_constants};
 use crate::error::{Error, Result, check_finite};
 use crate::hydrodynamics::{CrossFlowDragModel, SurgeQuadratic, cross_flow_drag, surge_damping};
 use crate::model::{
-    Body, Forces, InputSpec, Role, Vessel, VesselSignature, vessel_accessors, vessel_forms,
+    Body, Forces, InputSpec, Role, Vessel, VesselSignature, vessel_accessors, vessel_cast,
+    vessel_forms,
 };
 use crate::real::{Real, cst, to_f64};
 use crate::restoring::restoring_matrix;
@@ -334,11 +335,6 @@ impl<T: Real> Osv<T> {
         &self.params
     }
 
-    /// The environment the vessel was built with.
-    pub fn environment(&self) -> &Environment<T> {
-        &self.env
-    }
-
     /// The mass `m = ρ C_b L B T` (kg).
     pub fn mass(&self) -> T {
         self.mass
@@ -354,25 +350,15 @@ impl<T: Real> Osv<T> {
         &self.body
     }
 
-    /// `M = M_RB + M_A` (kg, kg·m, kg·m²); MSS's third output.
-    pub fn mass_matrix(&self) -> &Matrix6<T> {
-        &self.m
-    }
-
-    /// The rigid-body mass matrix `M_RB` about the CO.
-    pub fn rigid_body_mass_matrix(&self) -> &Matrix6<T> {
-        &self.m_rb
-    }
-
-    /// The linear damping matrix `D` with `D₁₁ = 0` (surge is in [`surge_damping`](surge_damping())).
-    pub fn damping_matrix(&self) -> &Matrix6<T> {
-        &self.d
-    }
-
-    /// The linear restoring matrix `G` about the CO (N/m, N·m/rad).
-    pub fn restoring_matrix(&self) -> &Matrix6<T> {
-        &self.g
-    }
+    vessel_accessors!(inherent:
+        environment,
+        /// MSS's third output.
+        mass_matrix,
+        rigid_body_mass_matrix,
+        /// Here `D₁₁ = 0` (surge is in [`surge_damping`](surge_damping())).
+        damping_matrix,
+        restoring_matrix,
+    );
 
     /// The thruster coefficients `Kᵢ = T_max,i / n_max,i²` (N·s²/rad²).
     pub fn thruster_coefficients(&self) -> &Vector4<T> {
@@ -568,33 +554,22 @@ impl<T: Real> crate::model::Cast for OsvParameters<T> {
     }
 }
 
-/// The OSV on another scalar with its own [`OsvParameters`] (every field converted).
-impl<T: Real> crate::model::Cast for Osv<T> {
-    type On<S: Real> = Osv<S>;
-
-    fn cast<S: Real>(&self) -> Result<Osv<S>> {
+vessel_cast!(
+    /// The OSV on another scalar with its own [`OsvParameters`] (every field converted).
+    Osv,
+    |self| {
         Osv::new(
             crate::model::Cast::cast(&self.params)?,
             crate::model::Cast::cast(self.environment())?,
         )
     }
-
-    fn current(&self) -> Option<crate::environment::Current<f64>> {
-        crate::model::vessel_current(self)
-    }
-
-    fn cast_in_current<S: Real>(&self, current: crate::environment::Current<S>) -> Result<Osv<S>> {
-        crate::model::vessel_cast_in_current(self, current)
-    }
-}
+);
 
 #[cfg(test)]
 mod quaternion_tests {
     use super::*;
-    use crate::integrators::FixedStep;
-    use crate::kinematics::quaternion;
     use crate::model::Model;
-    use crate::simulation::simulate;
+    use crate::model::testing::{check_same_trajectory, to_quaternion_state};
 
     #[test]
     fn euler_and_quaternion_forms_give_the_same_trajectory() {
@@ -610,34 +585,10 @@ mod quaternion_tests {
         let x0 = SVector::<f64, 12>::from_column_slice(&[
             0.0, 0.0, 0.1, 0.05, -0.02, 0.3, 2.0, 0.2, 0.0, 0.01, 0.0, 0.02,
         ]);
-        let q0 = quaternion::to_array(&quaternion::from_euler(&Vector3::new(x0[3], x0[4], x0[5])));
-        let mut xq0 = SVector::<f64, 13>::zeros();
-        xq0.fixed_rows_mut::<3>(0).copy_from(&x0.fixed_rows::<3>(0));
-        xq0.fixed_rows_mut::<4>(3).copy_from(&q0);
-        xq0.fixed_rows_mut::<6>(7).copy_from(&x0.fixed_rows::<6>(6));
         let cmd = SVector::<f64, 6>::from_column_slice(&[10.0, -5.0, 15.0, 15.0, 0.1, 0.1]);
-        let inputs = [cmd; 600];
-        let mut oe = [SVector::<f64, 12>::zeros(); 601];
-        let mut oq = [SVector::<f64, 13>::zeros(); 601];
-        simulate(&ship, FixedStep::Rk4, 0.0, 0.05, &x0, &inputs, &mut oe).unwrap();
-        simulate(&ship, FixedStep::Rk4, 0.0, 0.05, &xq0, &inputs, &mut oq).unwrap();
-        let (e, q) = (oe[600], oq[600]);
-        let qn = quaternion::from_array(&Vector4::new(q[3], q[4], q[5], q[6])).unwrap();
-        let th = quaternion::to_euler(&qn);
-        for i in 0..3 {
-            assert!(
-                (e[i] - q[i]).abs() < 1e-7,
-                "position {i}: {} vs {}",
-                e[i],
-                q[i]
-            );
-            assert!((e[3 + i] - th[i]).abs() < 1e-9, "angle {i}");
-        }
-        for i in 0..6 {
-            assert!((e[6 + i] - q[7 + i]).abs() < 1e-8, "velocity {i}");
-        }
+        let e = check_same_trajectory::<_, 12, 13, 6>(&ship, &x0, &cmd, 0.05, 600, 1e-7);
         assert!(e[6] > 2.0, "the thrusters push the ship ahead");
-        let mut bad = xq0;
+        let mut bad = to_quaternion_state::<12, 13>(&x0);
         bad[3] = 2.0;
         assert!(Model::<f64, 13, 6>::derivative(&ship, 0.0, &bad, &cmd).is_err());
     }
@@ -648,6 +599,7 @@ mod tests {
     use super::*;
     use crate::integrators::FixedStep;
     use crate::model::Model;
+    use crate::model::testing::{VesselCase, check_vessel_case};
     use crate::simulation::simulate;
     use approx::assert_relative_eq;
 
@@ -660,40 +612,32 @@ mod tests {
     }
 
     #[test]
-    fn terms_satisfy_the_equations_of_motion_with_a_current() {
+    fn shared_vessel_checks_with_a_current() {
         let mut s = ship();
-        let current = crate::Current {
-            speed: 0.5,
-            direction: 2.0,
-            vertical: 0.05,
-        };
         let rpm = core::f64::consts::PI / 30.0;
-        crate::model::testing::check_vessel::<_, 12, 13, 6>(
-            &mut s,
-            current,
-            4.0,
-            50,
-            |r| {
-                u([
-                    r.uniform(-140.0, 140.0) * rpm,
-                    r.uniform(-140.0, 140.0) * rpm,
-                    r.uniform(-150.0, 150.0) * rpm,
-                    r.uniform(-200.0, 200.0) * rpm,
-                    r.uniform(-3.0, 3.0),
-                    r.uniform(-3.0, 3.0),
-                ])
+        let case = VesselCase {
+            speed: 4.0,
+            current: crate::Current {
+                speed: 0.5,
+                direction: 2.0,
+                vertical: 0.05,
             },
-            |_, _| {},
-        );
-        // The views and the direct impls are one model.
-        let x = SVector::<f64, 12>::from_column_slice(&[
-            0.0, 0.0, 0.1, 0.02, 0.01, 0.3, 3.0, 0.2, 0.0, 0.0, 0.0, 0.01,
-        ]);
-        let cmd = u([5.0, -3.0, 12.0, 14.0, 0.1, -0.1]);
-        assert_eq!(
-            s.euler().derivative(0.0, &x, &cmd).unwrap(),
-            Model::<f64, 12, 6>::derivative(&s, 0.0, &x, &cmd).unwrap()
-        );
+            inputs: [
+                (-140.0 * rpm, 140.0 * rpm),
+                (-140.0 * rpm, 140.0 * rpm),
+                (-150.0 * rpm, 150.0 * rpm),
+                (-200.0 * rpm, 200.0 * rpm),
+                (-3.0, 3.0),
+                (-3.0, 3.0),
+            ],
+            actuators: vec![],
+            x: SVector::<f64, 12>::from_column_slice(&[
+                0.0, 0.0, 0.1, 0.02, 0.01, 0.3, 3.0, 0.2, 0.0, 0.0, 0.0, 0.01,
+            ]),
+            u: u([5.0, -3.0, 12.0, 14.0, 0.1, -0.1]),
+            epsilon: 1e-12,
+        };
+        check_vessel_case::<_, 12, 13, 6>(&mut s, &case);
         let sig = s.quaternion().signature();
         assert_eq!((sig.n_x(), sig.n_u()), (13, 6));
         assert_eq!(sig.input_index(crate::model::Role::Shaft), Some(2));

@@ -81,7 +81,7 @@ use crate::hydrodynamics::{CrossFlowDragModel, added_mass_surge, cross_flow_drag
 use crate::math::{h_matrix, skew};
 use crate::model::{
     Body, Forces, InputSpec, Quantity, Role, Vessel, VesselSignature, vessel_accessors,
-    vessel_forms,
+    vessel_cast, vessel_forms,
 };
 use crate::real::{Real, cst, to_f64};
 use crate::restoring::restoring_matrix;
@@ -318,30 +318,19 @@ impl<T: Real> Otter<T> {
         Ok(self)
     }
 
-    /// The environment the model was built with.
-    pub fn environment(&self) -> &Environment<T> {
-        &self.env
-    }
-
     /// The propeller shaft-speed time constant `T_n` (s).
     pub fn propeller_time_constant(&self) -> T {
         self.shaft.time_constant()
     }
 
-    /// The constant mass matrix `M = M_RB + M_A` about the CO (MSS `[~,~,M] = otter()`).
-    pub fn mass_matrix(&self) -> &Matrix6<T> {
-        &self.m
-    }
-
-    /// The rigid-body mass matrix `M_RB` (hull and payload) about the CO.
-    pub fn rigid_body_mass_matrix(&self) -> &Matrix6<T> {
-        &self.m_rb
-    }
-
-    /// The added-mass matrix `M_A`.
-    pub fn added_mass_matrix(&self) -> &Matrix6<T> {
-        &self.m_a
-    }
+    vessel_accessors!(inherent:
+        environment,
+        /// MSS: `[~,~,M] = otter()`.
+        mass_matrix,
+        /// Hull and payload.
+        rigid_body_mass_matrix,
+        added_mass_matrix,
+    );
 
     /// The linear restoring matrix `G` about the CO (N/m, N/rad, N·m/rad).
     pub fn restoring_matrix(&self) -> &Matrix6<T> {
@@ -544,11 +533,10 @@ impl<T: Real> Vessel<T> for Otter<T> {
 
 vessel_forms!(Otter, SIGNATURE, inputs = 2, euler = 14, quaternion = 15);
 
-/// The Otter on another scalar with its payload (mass in kg, position in m) and propeller time constant (s).
-impl<T: Real> crate::model::Cast for Otter<T> {
-    type On<S: Real> = Otter<S>;
-
-    fn cast<S: Real>(&self) -> Result<Otter<S>> {
+vessel_cast!(
+    /// The Otter on another scalar with its payload (mass in kg, position in m) and propeller time constant (s).
+    Otter,
+    |self| {
         let (mp, rp) = self.payload();
         Otter::new(
             crate::model::recast(mp),
@@ -557,28 +545,16 @@ impl<T: Real> crate::model::Cast for Otter<T> {
         )?
         .with_propeller_time_constant(crate::model::recast(self.propeller_time_constant()))
     }
-
-    fn current(&self) -> Option<crate::environment::Current<f64>> {
-        crate::model::vessel_current(self)
-    }
-
-    fn cast_in_current<S: Real>(
-        &self,
-        current: crate::environment::Current<S>,
-    ) -> Result<Otter<S>> {
-        crate::model::vessel_cast_in_current(self, current)
-    }
-}
+);
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::integrators::FixedStep;
-    use crate::kinematics::quaternion;
     use crate::model::Model;
+    use crate::model::testing::{VesselCase, check_vessel_case};
     use crate::simulation::simulate;
     use approx::assert_relative_eq;
-    use nalgebra::UnitQuaternion;
 
     fn usv(mp: f64) -> Otter<f64> {
         Otter::new(mp, Vector3::new(0.05, 0.0, -0.35), Environment::default()).unwrap()
@@ -595,32 +571,23 @@ mod tests {
     }
 
     #[test]
-    fn terms_satisfy_the_equations_of_motion_with_a_current() {
+    fn shared_vessel_checks_with_a_current() {
         let mut m =
             Otter::new(30.0, Vector3::new(0.1, -0.05, -0.3), Environment::default()).unwrap();
-        let current = crate::Current {
-            speed: 0.5,
-            direction: 2.0,
-            vertical: 0.0,
-        };
-        crate::model::testing::check_vessel::<_, 14, 15, 2>(
-            &mut m,
-            current,
-            1.5,
-            50,
-            |r| Vector2::new(r.uniform(-110.0, 110.0), r.uniform(-110.0, 110.0)),
-            |r, n| {
-                n[0] = r.uniform(-100.0, 105.0);
-                n[1] = r.uniform(-100.0, 105.0);
+        let case = VesselCase {
+            speed: 1.5,
+            current: crate::Current {
+                speed: 0.5,
+                direction: 2.0,
+                vertical: 0.0,
             },
-        );
-        // The views and the direct impls are one model.
-        let x = general_state();
-        let u = Vector2::new(60.0, -20.0);
-        assert_eq!(
-            m.euler().derivative(0.0, &x, &u).unwrap(),
-            Model::<f64, 14, 2>::derivative(&m, 0.0, &x, &u).unwrap()
-        );
+            inputs: [(-110.0, 110.0), (-110.0, 110.0)],
+            actuators: vec![(-100.0, 105.0), (-100.0, 105.0)],
+            x: general_state(),
+            u: Vector2::new(60.0, -20.0),
+            epsilon: 1e-10,
+        };
+        check_vessel_case::<_, 14, 15, 2>(&mut m, &case);
         let sig = m.euler().signature();
         assert_eq!(sig.n_x(), 14);
         assert_eq!(sig.state_index(crate::model::Role::Shaft), Some(12));
@@ -641,16 +608,6 @@ mod tests {
         assert_eq!(sig.inputs[0].sign, 1);
         assert!(run(80.0) > run(0.0) + 0.05);
         assert!(run(-80.0) < run(0.0) - 0.05);
-    }
-
-    fn to_quaternion_state(x: &SVector<f64, 14>) -> SVector<f64, 15> {
-        let q = UnitQuaternion::from_euler_angles(x[3], x[4], x[5]);
-        let qa = quaternion::to_array(&q);
-        let mut xq = SVector::<f64, 15>::zeros();
-        xq.fixed_rows_mut::<3>(0).copy_from(&x.fixed_rows::<3>(0));
-        xq.fixed_rows_mut::<4>(3).copy_from(&qa);
-        xq.fixed_rows_mut::<8>(7).copy_from(&x.fixed_rows::<8>(6));
-        xq
     }
 
     fn general_state() -> SVector<f64, 14> {
@@ -761,30 +718,6 @@ mod tests {
         }
         assert_relative_eq!(out[300][12], n_max, max_relative = 1e-6);
         assert_relative_eq!(out[300][13], n_min, max_relative = 1e-6);
-    }
-
-    #[test]
-    fn euler_and_quaternion_derivatives_agree() {
-        let env = Environment {
-            current: crate::Current {
-                speed: 0.4,
-                direction: 1.0,
-                vertical: 0.0,
-            },
-            ..Default::default()
-        };
-        let m = Otter::new(30.0, Vector3::new(0.1, -0.05, -0.3), env).unwrap();
-        let x = general_state();
-        let xq = to_quaternion_state(&x);
-        let u = Vector2::new(60.0, -20.0);
-        let fe = Model::<f64, 14, 2>::derivative(&m, 0.0, &x, &u).unwrap();
-        let fq = Model::<f64, 15, 2>::derivative(&m, 0.0, &xq, &u).unwrap();
-        for i in 0..8 {
-            assert_relative_eq!(fe[6 + i], fq[7 + i], epsilon = 1e-10, max_relative = 1e-12);
-        }
-        for i in 0..3 {
-            assert_relative_eq!(fe[i], fq[i], epsilon = 1e-12);
-        }
     }
 
     #[test]

@@ -49,7 +49,8 @@ use crate::hydrodynamics::{
     spheroid_coriolis_force, spheroid_inertia, spheroid_mass, spheroid_rigid_body,
 };
 use crate::model::{
-    Body, Forces, InputSpec, Role, Vessel, VesselSignature, vessel_accessors, vessel_forms,
+    Body, Forces, InputSpec, Role, Vessel, VesselSignature, vessel_accessors, vessel_cast,
+    vessel_forms,
 };
 use crate::real::{Real, cst};
 use crate::restoring::restoring_rotation;
@@ -231,31 +232,14 @@ impl<T: Real> Remus100<T> {
         })
     }
 
-    /// The environment the model was built with.
-    pub fn environment(&self) -> &Environment<T> {
-        &self.env
-    }
-
-    /// The constant 6×6 mass matrix `M = M_RB + M_A` about the CO (kg, kg·m, kg·m²); MSS:
-    /// `[~,~,M] = remus100()`.
-    pub fn mass_matrix(&self) -> &Matrix6<T> {
-        &self.m
-    }
-
-    /// The rigid-body mass matrix `M_RB` about the CO.
-    pub fn rigid_body_mass_matrix(&self) -> &Matrix6<T> {
-        &self.m_rb
-    }
-
-    /// The added-mass matrix `M_A`.
-    pub fn added_mass_matrix(&self) -> &Matrix6<T> {
-        &self.m_a
-    }
-
-    /// The weight `W = m g = B` (N).
-    pub fn weight(&self) -> T {
-        self.weight
-    }
+    vessel_accessors!(inherent:
+        environment,
+        /// MSS: `[~,~,M] = remus100()`.
+        mass_matrix,
+        rigid_body_mass_matrix,
+        added_mass_matrix,
+        weight,
+    );
 
     /// The input limits `(δ_max, n_max)`: 20° (rad) for both fins and 1525 rpm (rad/s).
     pub fn input_limits(&self) -> (T, T) {
@@ -440,36 +424,22 @@ impl<T: Real> Vessel<T> for Remus100<T> {
 
 vessel_forms!(Remus100, SIGNATURE, inputs = 3, euler = 12, quaternion = 13);
 
-/// The REMUS 100 on another scalar: [`Remus100::new`] in the cast environment (the model has no other parameters).
-impl<T: Real> crate::model::Cast for Remus100<T> {
-    type On<S: Real> = Remus100<S>;
-
-    fn cast<S: Real>(&self) -> Result<Remus100<S>> {
-        Remus100::new(crate::model::Cast::cast(&self.env)?)
-    }
-
-    fn current(&self) -> Option<crate::environment::Current<f64>> {
-        crate::model::vessel_current(self)
-    }
-
-    fn cast_in_current<S: Real>(
-        &self,
-        current: crate::environment::Current<S>,
-    ) -> Result<Remus100<S>> {
-        crate::model::vessel_cast_in_current(self, current)
-    }
-}
+vessel_cast!(
+    /// The REMUS 100 on another scalar: [`Remus100::new`] in the cast environment (the model has no other parameters).
+    Remus100,
+    |self| { Remus100::new(crate::model::Cast::cast(&self.env)?) }
+);
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::coriolis;
     use crate::integrators::FixedStep;
-    use crate::kinematics::{euler, quaternion};
+    use crate::kinematics::euler;
     use crate::model::Model;
+    use crate::model::testing::{VesselCase, check_vessel_case, to_quaternion_state};
     use crate::simulation::simulate;
     use approx::assert_relative_eq;
-    use nalgebra::UnitQuaternion;
 
     const RPM: f64 = 2.0 * core::f64::consts::PI / 60.0;
 
@@ -483,74 +453,23 @@ mod tests {
         ])
     }
 
-    fn to_quaternion_state(x: &SVector<f64, 12>) -> SVector<f64, 13> {
-        let q = UnitQuaternion::from_euler_angles(x[3], x[4], x[5]);
-        let qa = quaternion::to_array(&q);
-        let mut xq = SVector::<f64, 13>::zeros();
-        xq.fixed_rows_mut::<3>(0).copy_from(&x.fixed_rows::<3>(0));
-        xq.fixed_rows_mut::<4>(3).copy_from(&qa);
-        xq.fixed_rows_mut::<6>(7).copy_from(&x.fixed_rows::<6>(6));
-        xq
-    }
-
     #[test]
-    fn euler_and_quaternion_derivatives_agree() {
-        let env = Environment {
+    fn shared_vessel_checks_with_a_current() {
+        let mut m = auv();
+        let case = VesselCase {
+            speed: 1.5,
             current: crate::Current {
-                speed: 0.4,
-                direction: 1.0,
+                speed: 0.5,
+                direction: 2.0,
                 vertical: 0.05,
             },
-            ..Default::default()
+            inputs: [(-0.4, 0.4), (-0.4, 0.4), (-50.0, 160.0)],
+            actuators: vec![],
+            x: euler_state(),
+            u: Vector3::new(0.1, -0.2, 1200.0 * RPM),
+            epsilon: 1e-12,
         };
-        let m = Remus100::new(env).unwrap();
-        let x = euler_state();
-        let xq = to_quaternion_state(&x);
-        let u = Vector3::new(0.1, -0.2, 1200.0 * RPM);
-        let fe = Model::<f64, 12, 3>::derivative(&m, 0.0, &x, &u).unwrap();
-        let fq = Model::<f64, 13, 3>::derivative(&m, 0.0, &xq, &u).unwrap();
-        for i in 0..6 {
-            assert_relative_eq!(fe[6 + i], fq[7 + i], epsilon = 1e-12, max_relative = 1e-12);
-        }
-        for i in 0..3 {
-            assert_relative_eq!(fe[i], fq[i], epsilon = 1e-12);
-        }
-        // q̇ is consistent with the Euler-angle rates: T(q) ω from the same ω.
-        let q = UnitQuaternion::from_euler_angles(x[3], x[4], x[5]);
-        let omega = Vector3::new(x[9], x[10], x[11]);
-        let qd = quaternion::derivative(&q, &omega);
-        assert_relative_eq!(fq.fixed_rows::<4>(3).into_owned(), qd, epsilon = 1e-14);
-    }
-
-    #[test]
-    fn terms_satisfy_the_equations_of_motion_with_a_current() {
-        let mut m = auv();
-        let current = crate::Current {
-            speed: 0.5,
-            direction: 2.0,
-            vertical: 0.05,
-        };
-        crate::model::testing::check_vessel::<_, 12, 13, 3>(
-            &mut m,
-            current,
-            1.5,
-            50,
-            |r| {
-                Vector3::new(
-                    r.uniform(-0.4, 0.4),
-                    r.uniform(-0.4, 0.4),
-                    r.uniform(-50.0, 160.0),
-                )
-            },
-            |_, _| {},
-        );
-        // The views and the direct impls are one model.
-        let x = euler_state();
-        let u = Vector3::new(0.1, 0.05, 100.0);
-        assert_eq!(
-            m.euler().derivative(0.0, &x, &u).unwrap(),
-            Model::<f64, 12, 3>::derivative(&m, 0.0, &x, &u).unwrap()
-        );
+        check_vessel_case::<_, 12, 13, 3>(&mut m, &case);
         let sig = m.euler().signature();
         assert_eq!(sig.n_x(), 12);
         assert_eq!(sig.state_index(crate::model::Role::Yaw), Some(5));
@@ -639,7 +558,7 @@ mod tests {
             Model::<f64, 12, 3>::derivative(&m, 0.0, &x, &Vector3::zeros()),
             Err(Error::EulerSingularity { .. })
         ));
-        let mut xq = to_quaternion_state(&euler_state());
+        let mut xq = to_quaternion_state::<12, 13>(&euler_state());
         xq[3] *= 2.0;
         assert!(Model::<f64, 13, 3>::derivative(&m, 0.0, &xq, &Vector3::zeros()).is_err());
         let mut x = euler_state();
@@ -675,7 +594,7 @@ mod tests {
         assert!(mm.cholesky().is_some());
         let x = euler_state();
         assert_relative_eq!(m.speed(&x), (1.4f64 * 1.4 + 0.01 + 0.0025).sqrt());
-        assert_relative_eq!(m.speed(&to_quaternion_state(&x)), m.speed(&x));
+        assert_relative_eq!(m.speed(&to_quaternion_state::<12, 13>(&x)), m.speed(&x));
     }
 
     #[test]

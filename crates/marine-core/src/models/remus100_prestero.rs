@@ -83,7 +83,8 @@ use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 
 use crate::error::{Error, Result, check_finite};
 use crate::model::{
-    Body, Forces, InputSpec, Role, Vessel, VesselSignature, vessel_accessors, vessel_forms,
+    Body, Forces, InputSpec, Role, Vessel, VesselSignature, vessel_accessors, vessel_cast,
+    vessel_forms,
 };
 use crate::real::{Real, cst, to_f64};
 use crate::restoring::restoring_rotation;
@@ -405,20 +406,12 @@ impl<T: Real> Remus100Prestero<T> {
         })
     }
 
-    /// The environment the model was built with.
-    pub fn environment(&self) -> &Environment<T> {
-        &self.env
-    }
-
     /// The coefficient table.
     pub fn coefficients(&self) -> &Coefficients<T> {
         &self.coeff
     }
 
-    /// `M = M_RB + M_A` (kg, kg·m, kg·m²).
-    pub fn mass_matrix(&self) -> &Matrix6<T> {
-        &self.m
-    }
+    vessel_accessors!(inherent: environment, mass_matrix);
 
     /// The mass (kg), weight `W = m g` and buoyancy `B` (N).
     pub fn mass_weight_buoyancy(&self) -> (T, T, T) {
@@ -592,38 +585,25 @@ vessel_forms!(
     quaternion = 13
 );
 
-/// The Prestero REMUS 100 on another scalar with its own coefficient table (for example the unadjusted table of the thesis), every coefficient converted by [`recast`](crate::model::recast).
-impl<T: Real> crate::model::Cast for Remus100Prestero<T> {
-    type On<S: Real> = Remus100Prestero<S>;
-
-    fn cast<S: Real>(&self) -> Result<Remus100Prestero<S>> {
+vessel_cast!(
+    /// The Prestero REMUS 100 on another scalar with its own coefficient table (for example the unadjusted table of the thesis), every coefficient converted by [`recast`](crate::model::recast).
+    Remus100Prestero,
+    |self| {
         Remus100Prestero::with_coefficients(
             self.coefficients().map(crate::model::recast),
             crate::model::Cast::cast(self.environment())?,
         )
     }
-
-    fn current(&self) -> Option<crate::environment::Current<f64>> {
-        crate::model::vessel_current(self)
-    }
-
-    fn cast_in_current<S: Real>(
-        &self,
-        current: crate::environment::Current<S>,
-    ) -> Result<Remus100Prestero<S>> {
-        crate::model::vessel_cast_in_current(self, current)
-    }
-}
+);
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::integrators::FixedStep;
-    use crate::kinematics::quaternion;
     use crate::model::Model;
+    use crate::model::testing::{VesselCase, check_input_signs, check_names, check_vessel_case};
     use crate::simulation::simulate;
     use approx::assert_relative_eq;
-    use nalgebra::UnitQuaternion;
 
     fn auv() -> Remus100Prestero<f64> {
         Remus100Prestero::new(Environment::default()).unwrap()
@@ -836,59 +816,31 @@ mod tests {
     }
 
     #[test]
-    fn euler_and_quaternion_agree() {
-        let m = auv();
-        let x = SVector::<f64, 12>::from_column_slice(&[
-            1.0, -2.0, 5.0, 0.1, -0.15, 0.7, 1.4, 0.1, -0.05, 0.02, -0.03, 0.05,
-        ]);
-        let q = quaternion::to_array(&UnitQuaternion::from_euler_angles(x[3], x[4], x[5]));
-        let mut xq = SVector::<f64, 13>::zeros();
-        xq.fixed_rows_mut::<3>(0).copy_from(&x.fixed_rows::<3>(0));
-        xq.fixed_rows_mut::<4>(3).copy_from(&q);
-        xq.fixed_rows_mut::<6>(7).copy_from(&x.fixed_rows::<6>(6));
-        let u = Vector3::new(0.1, -0.05, 3.0);
-        let fe = Model::<f64, 12, 3>::derivative(&m, 0.0, &x, &u).unwrap();
-        let fq = Model::<f64, 13, 3>::derivative(&m, 0.0, &xq, &u).unwrap();
-        for i in 0..6 {
-            assert_relative_eq!(fe[6 + i], fq[7 + i], epsilon = 1e-12, max_relative = 1e-12);
-        }
-        for i in 0..3 {
-            assert_relative_eq!(fe[i], fq[i], epsilon = 1e-12);
-        }
-    }
-
-    #[test]
-    fn terms_satisfy_the_equations_of_motion_with_a_current() {
+    fn shared_vessel_checks_with_a_current() {
         let mut m = auv();
-        let current = crate::Current {
-            speed: 0.5,
-            direction: 2.0,
-            vertical: 0.05,
-        };
         let fin = MAX_FIN_ANGLE;
-        crate::model::testing::check_vessel::<_, 12, 13, 3>(
-            &mut m,
-            current,
-            1.5,
-            50,
-            |r| {
-                Vector3::new(
-                    r.uniform(-1.2 * fin, 1.2 * fin),
-                    r.uniform(-1.2 * fin, 1.2 * fin),
-                    r.uniform(-1.0, 8.0),
-                )
-            },
-            |_, _| {},
-        );
-        // The views and the direct impls are one model.
         let x = SVector::<f64, 12>::from_column_slice(&[
             1.0, -2.0, 5.0, 0.1, -0.15, 0.7, 1.4, 0.1, -0.05, 0.02, -0.03, 0.05,
         ]);
         let u = Vector3::new(0.1, -0.05, 3.0);
-        assert_eq!(
-            m.euler().derivative(0.0, &x, &u).unwrap(),
-            Model::<f64, 12, 3>::derivative(&m, 0.0, &x, &u).unwrap()
-        );
+        let case = VesselCase {
+            speed: 1.5,
+            current: crate::Current {
+                speed: 0.5,
+                direction: 2.0,
+                vertical: 0.05,
+            },
+            inputs: [
+                (-1.2 * fin, 1.2 * fin),
+                (-1.2 * fin, 1.2 * fin),
+                (-1.0, 8.0),
+            ],
+            actuators: vec![],
+            x,
+            u,
+            epsilon: 1e-12,
+        };
+        check_vessel_case::<_, 12, 13, 3>(&mut m, &case);
         // The net force is the trait's terms at the same ν_r and R (no current: ν_r = ν).
         let m = auv();
         let r = crate::kinematics::euler::rotation(&Vector3::new(x[3], x[4], x[5]));
@@ -912,18 +864,13 @@ mod tests {
     fn signature_names_limits_and_signs() {
         use crate::model::Role;
         let m = auv();
+        check_names::<_, 12, 13, 3>(
+            &m,
+            &STATE_NAMES_EULER,
+            &STATE_NAMES_QUATERNION,
+            &INPUT_NAMES,
+        );
         let sig = m.euler().signature();
-        let names: Vec<&str> = sig.states().map(|q| q.name).collect();
-        assert_eq!(names, STATE_NAMES_EULER);
-        let names: Vec<&str> = m
-            .quaternion()
-            .signature()
-            .states()
-            .map(|q| q.name)
-            .collect();
-        assert_eq!(names, STATE_NAMES_QUATERNION);
-        let inputs: Vec<&str> = sig.inputs.iter().map(|s| s.quantity.name).collect();
-        assert_eq!(inputs, INPUT_NAMES);
         assert_eq!(sig.input_index(Role::Force(0)), Some(2));
         assert_eq!(sig.inputs[0].max, MAX_FIN_ANGLE);
         assert_eq!(sig.inputs[1].min, -MAX_FIN_ANGLE);
@@ -933,12 +880,8 @@ mod tests {
         let mut x0 = SVector::<f64, 12>::zeros();
         x0[2] = 5.0;
         x0[6] = 1.5;
-        let rates = |u: Vector3<f64>| Model::<f64, 12, 3>::derivative(&m, 0.0, &x0, &u).unwrap();
-        let base = rates(Vector3::new(0.0, 0.0, PRESTERO_THRUST));
-        let dr = rates(Vector3::new(0.1, 0.0, PRESTERO_THRUST));
-        let ds = rates(Vector3::new(0.0, 0.1, PRESTERO_THRUST));
-        assert!((dr[11] - base[11]) * f64::from(sig.inputs[0].sign) > 0.0);
-        assert!((ds[10] - base[10]) * f64::from(sig.inputs[1].sign) > 0.0);
+        let u0 = Vector3::new(0.0, 0.0, PRESTERO_THRUST);
+        check_input_signs(&m.euler(), &x0, &u0, &[(0, 0.1), (1, 0.1)]);
         assert_eq!((sig.inputs[0].sign, sig.inputs[1].sign), (-1, -1));
     }
 

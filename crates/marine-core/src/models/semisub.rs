@@ -67,7 +67,8 @@ use crate::Environment;
 use crate::error::{Error, Result, check_finite};
 use crate::math::h_matrix;
 use crate::model::{
-    Body, FORCE_INPUTS, Forces, Vessel, VesselSignature, vessel_accessors, vessel_forms,
+    Body, FORCE_INPUTS, Forces, Vessel, VesselSignature, vessel_accessors, vessel_cast,
+    vessel_forms,
 };
 use crate::real::{Real, cst, to_f64};
 
@@ -507,35 +508,14 @@ impl<T: Real> Semisub<T> {
         })
     }
 
-    /// The environment the model was built with.
-    pub fn environment(&self) -> &Environment<T> {
-        &self.env
-    }
-
-    /// `M = M_RB + M_A` about the CO (kg, kg·m, kg·m²).
-    pub fn mass_matrix(&self) -> &Matrix6<T> {
-        &self.m
-    }
-
-    /// `M_RB` about the CO.
-    pub fn rigid_body_mass_matrix(&self) -> &Matrix6<T> {
-        &self.m_rb
-    }
-
-    /// `M_A` about the CO.
-    pub fn added_mass_matrix(&self) -> &Matrix6<T> {
-        &self.m_a
-    }
-
-    /// The linear damping `D` about the CO (kg/s, kg·m/s, kg·m²/s).
-    pub fn damping_matrix(&self) -> &Matrix6<T> {
-        &self.d
-    }
-
-    /// The restoring matrix `G` about the CO (N/m, N·m/rad).
-    pub fn restoring_matrix(&self) -> &Matrix6<T> {
-        &self.g
-    }
+    vessel_accessors!(inherent:
+        environment,
+        mass_matrix,
+        rigid_body_mass_matrix,
+        added_mass_matrix,
+        damping_matrix,
+        restoring_matrix,
+    );
 
     /// The CG and the CB relative to the CO (m), MSS `rCG`, `rCB`.
     pub fn centers(&self) -> (Vector3<T>, Vector3<T>) {
@@ -681,11 +661,10 @@ impl<T: Real> Vessel<T> for Semisub<T> {
 
 vessel_forms!(Semisub, SIGNATURE, inputs = 6, euler = 12, quaternion = 13);
 
-/// The semi-submersible on another scalar: the matrices built from the rig data (kg, N/m, …), the centres (m), `GM` (m), `∇` (m³) and the damping ratios, each converted by [`recast`](crate::model::recast) (the rig data are not kept, so the built model is converted).
-impl<T: Real> crate::model::Cast for Semisub<T> {
-    type On<S: Real> = Semisub<S>;
-
-    fn cast<S: Real>(&self) -> Result<Semisub<S>> {
+vessel_cast!(
+    /// The semi-submersible on another scalar: the matrices built from the rig data (kg, N/m, …), the centres (m), `GM` (m), `∇` (m³) and the damping ratios, each converted by [`recast`](crate::model::recast) (the rig data are not kept, so the built model is converted).
+    Semisub,
+    |self| {
         use crate::model::recast;
         let m = |a: &Matrix6<T>| a.map(recast::<T, S>);
         Ok(Semisub {
@@ -705,23 +684,13 @@ impl<T: Real> crate::model::Cast for Semisub<T> {
             zeta: self.zeta.map(recast),
         })
     }
-
-    fn current(&self) -> Option<crate::environment::Current<f64>> {
-        crate::model::vessel_current(self)
-    }
-
-    fn cast_in_current<S: Real>(
-        &self,
-        current: crate::environment::Current<S>,
-    ) -> Result<Semisub<S>> {
-        crate::model::vessel_cast_in_current(self, current)
-    }
-}
+);
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::model::Model;
+    use crate::model::testing::{VesselCase, check_same_trajectory, check_vessel_case};
     use approx::assert_relative_eq;
     use nalgebra::SVector;
 
@@ -734,35 +703,26 @@ mod tests {
     }
 
     #[test]
-    fn terms_satisfy_the_equations_of_motion_with_a_current() {
+    fn shared_vessel_checks_with_a_current() {
         let mut s = Semisub::new(&RigData::mss_default(), env()).unwrap();
-        let current = crate::Current {
+        let (f, m) = (2e6, 2e8);
+        let case = VesselCase {
             speed: 0.5,
-            direction: 2.0,
-            vertical: 0.0,
-        };
-        crate::model::testing::check_vessel::<_, 12, 13, 6>(
-            &mut s,
-            current,
-            0.5,
-            50,
-            |r| {
-                SVector::<f64, 6>::from_fn(|i, _| {
-                    let scale = if i < 3 { 2e6 } else { 2e8 };
-                    r.uniform(-scale, scale)
-                })
+            current: crate::Current {
+                speed: 0.5,
+                direction: 2.0,
+                vertical: 0.0,
             },
-            |_, _| {},
-        );
-        // The views and the direct impls are one model; the matrices are the model's.
-        let x = SVector::<f64, 12>::from_column_slice(&[
-            1.0, -2.0, 0.5, 0.02, -0.01, 0.3, 0.2, 0.1, 0.05, 0.001, 0.002, 0.003,
-        ]);
-        let tau = SVector::<f64, 6>::from_column_slice(&[1e5, 2e5, 0.0, 1e6, 1e6, 3e6]);
-        assert_eq!(
-            s.euler().derivative(0.0, &x, &tau).unwrap(),
-            Model::<f64, 12, 6>::derivative(&s, 0.0, &x, &tau).unwrap()
-        );
+            inputs: [(-f, f), (-f, f), (-f, f), (-m, m), (-m, m), (-m, m)],
+            actuators: vec![],
+            x: SVector::<f64, 12>::from_column_slice(&[
+                1.0, -2.0, 0.5, 0.02, -0.01, 0.3, 0.2, 0.1, 0.05, 0.001, 0.002, 0.003,
+            ]),
+            u: SVector::<f64, 6>::from_column_slice(&[1e5, 2e5, 0.0, 1e6, 1e6, 3e6]),
+            epsilon: 1e-12,
+        };
+        check_vessel_case::<_, 12, 13, 6>(&mut s, &case);
+        // The matrices are the model's.
         let nu = Vector6::new(0.3, 0.1, 0.0, 0.0, 0.0, 0.01);
         assert_eq!(Vessel::damping_matrix(&s, &nu), Some(*s.damping_matrix()));
         assert_eq!(Vessel::coriolis_matrix(&s, &nu), Some(Matrix6::zeros()));
@@ -776,10 +736,6 @@ mod tests {
 
     #[test]
     fn euler_and_quaternion_forms_give_the_same_trajectory() {
-        use crate::integrators::FixedStep;
-        use crate::kinematics::quaternion;
-        use crate::simulation::simulate;
-        use nalgebra::Vector4;
         let mut e = env();
         e.current = crate::Current {
             speed: 0.4,
@@ -790,33 +746,8 @@ mod tests {
         let x0 = SVector::<f64, 12>::from_column_slice(&[
             0.0, 0.0, 0.5, 0.03, -0.02, 0.3, 0.5, 0.1, 0.0, 0.001, 0.0, 0.002,
         ]);
-        let q0 = quaternion::to_array(&quaternion::from_euler(&Vector3::new(x0[3], x0[4], x0[5])));
-        let mut xq0 = SVector::<f64, 13>::zeros();
-        xq0.fixed_rows_mut::<3>(0).copy_from(&x0.fixed_rows::<3>(0));
-        xq0.fixed_rows_mut::<4>(3).copy_from(&q0);
-        xq0.fixed_rows_mut::<6>(7).copy_from(&x0.fixed_rows::<6>(6));
         let tau = SVector::<f64, 6>::from_column_slice(&[5e5, 2e5, 0.0, 1e6, -1e6, 3e6]);
-        let inputs = [tau; 400];
-        let mut oe = [SVector::<f64, 12>::zeros(); 401];
-        let mut oq = [SVector::<f64, 13>::zeros(); 401];
-        simulate(&s, FixedStep::Rk4, 0.0, 0.25, &x0, &inputs, &mut oe).unwrap();
-        simulate(&s, FixedStep::Rk4, 0.0, 0.25, &xq0, &inputs, &mut oq).unwrap();
-        let (a, b) = (oe[400], oq[400]);
-        let th = quaternion::to_euler(
-            &quaternion::from_array(&Vector4::new(b[3], b[4], b[5], b[6])).unwrap(),
-        );
-        for i in 0..3 {
-            assert!(
-                (a[i] - b[i]).abs() < 1e-6,
-                "position {i}: {} vs {}",
-                a[i],
-                b[i]
-            );
-            assert!((a[3 + i] - th[i]).abs() < 1e-9, "angle {i}");
-        }
-        for i in 0..6 {
-            assert!((a[6 + i] - b[7 + i]).abs() < 1e-8, "velocity {i}");
-        }
+        let a = check_same_trajectory::<_, 12, 13, 6>(&s, &x0, &tau, 0.25, 400, 1e-6);
         assert!(a[0] > 10.0, "the surge force moves the rig ahead: {}", a[0]);
     }
 

@@ -73,7 +73,7 @@ use crate::hydrodynamics::{
 };
 use crate::model::{
     Body, Forces, InputSpec, Quantity, Role, Vessel, VesselSignature, vessel_accessors,
-    vessel_forms,
+    vessel_cast, vessel_forms,
 };
 use crate::real::{Real, cst};
 use crate::restoring::restoring_rotation;
@@ -294,30 +294,7 @@ impl<T: Real> Torpedo<T> {
         self
     }
 
-    /// The environment the model was built with.
-    pub fn environment(&self) -> &Environment<T> {
-        &self.env
-    }
-
-    /// The constant mass matrix `M = M_RB + M_A` about the CO.
-    pub fn mass_matrix(&self) -> &Matrix6<T> {
-        &self.m
-    }
-
-    /// The rigid-body mass matrix `M_RB` about the CO.
-    pub fn rigid_body_mass_matrix(&self) -> &Matrix6<T> {
-        &self.m_rb
-    }
-
-    /// The added-mass matrix `M_A`.
-    pub fn added_mass_matrix(&self) -> &Matrix6<T> {
-        &self.m_a
-    }
-
-    /// The weight `W = m g = B` (N).
-    pub fn weight(&self) -> T {
-        self.weight
-    }
+    vessel_accessors!(inherent: environment, mass_matrix, rigid_body_mass_matrix, added_mass_matrix, weight);
 
     /// The four fins.
     pub fn fins(&self) -> &[Fin<T>; 4] {
@@ -535,41 +512,29 @@ impl<T: Real> Vessel<T> for Torpedo<T> {
 
 vessel_forms!(Torpedo, SIGNATURE, inputs = 5, euler = 17, quaternion = 18);
 
-/// The torpedo on another scalar: `Torpedo::with_fins(fins, env)?.with_fin_servo(servo).with_shaft_dynamics(shaft)` with its four fins, fin servo and shaft lag cast ([`Fin`], [`FirstOrderLag`] implement [`Cast`](crate::model::Cast)). Everything else in a torpedo (hull, mass matrices, damping, propeller) is fixed by `with_fins` from the environment, so a cast to `f64` gives back `==` the torpedo (tested).
-impl<T: Real> crate::model::Cast for Torpedo<T> {
-    type On<S: Real> = Torpedo<S>;
-
-    fn cast<S: Real>(&self) -> Result<Torpedo<S>> {
+vessel_cast!(
+    /// The torpedo on another scalar: `Torpedo::with_fins(fins, env)?.with_fin_servo(servo).with_shaft_dynamics(shaft)` with its four fins, fin servo and shaft lag cast ([`Fin`], [`FirstOrderLag`] implement [`Cast`](crate::model::Cast)). Everything else in a torpedo (hull, mass matrices, damping, propeller) is fixed by `with_fins` from the environment, so a cast to `f64` gives back `==` the torpedo (tested).
+    Torpedo,
+    |self| {
         let f = self.fins();
         let fins = [f[0].cast()?, f[1].cast()?, f[2].cast()?, f[3].cast()?];
         Ok(Torpedo::with_fins(fins, self.environment().cast()?)?
             .with_fin_servo(self.fin_servo().cast()?)
             .with_shaft_dynamics(self.shaft_dynamics().cast()?))
     }
-
-    fn current(&self) -> Option<crate::environment::Current<f64>> {
-        crate::model::vessel_current(self)
-    }
-
-    fn cast_in_current<S: Real>(
-        &self,
-        current: crate::environment::Current<S>,
-    ) -> Result<Torpedo<S>> {
-        crate::model::vessel_cast_in_current(self, current)
-    }
-}
+);
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::coriolis;
     use crate::integrators::FixedStep;
-    use crate::kinematics::{euler, quaternion};
+    use crate::kinematics::euler;
     use crate::model::Model;
+    use crate::model::testing::{VesselCase, check_input_signs, check_names, check_vessel_case};
     use crate::simulation::simulate;
     use approx::assert_relative_eq;
     use core::f64::consts::PI;
-    use nalgebra::UnitQuaternion;
 
     const RPM: f64 = 2.0 * PI / 60.0;
 
@@ -599,16 +564,6 @@ mod tests {
         ])
     }
 
-    fn to_quaternion_state(x: &SVector<f64, 17>) -> SVector<f64, 18> {
-        let q = UnitQuaternion::from_euler_angles(x[3], x[4], x[5]);
-        let mut xq = SVector::<f64, 18>::zeros();
-        xq.fixed_rows_mut::<3>(0).copy_from(&x.fixed_rows::<3>(0));
-        xq.fixed_rows_mut::<4>(3)
-            .copy_from(&quaternion::to_array(&q));
-        xq.fixed_rows_mut::<11>(7).copy_from(&x.fixed_rows::<11>(6));
-        xq
-    }
-
     #[test]
     fn zero_area_fins_are_typed_errors() {
         let ok = Fin::radial(0.00665, 0.5, 0.0, -0.8, 0.1, 0.0).unwrap();
@@ -628,91 +583,48 @@ mod tests {
     }
 
     #[test]
-    fn euler_and_quaternion_derivatives_agree() {
-        let env = Environment {
-            current: crate::Current {
-                speed: 0.3,
-                direction: 0.7,
-                vertical: 0.02,
-            },
-            ..Default::default()
-        };
-        let m = Torpedo::new(env).unwrap();
-        let x = state();
-        let u = SVector::<f64, 5>::from_column_slice(&[0.2, -0.2, 0.1, -0.1, 1000.0 * RPM]);
-        let fe = Model::<f64, 17, 5>::derivative(&m, 0.0, &x, &u).unwrap();
-        let fq = Model::<f64, 18, 5>::derivative(&m, 0.0, &to_quaternion_state(&x), &u).unwrap();
-        for i in 0..11 {
-            assert_relative_eq!(fe[6 + i], fq[7 + i], epsilon = 1e-12, max_relative = 1e-12);
-        }
-        for i in 0..3 {
-            assert_relative_eq!(fe[i], fq[i], epsilon = 1e-12);
-        }
-    }
-
-    #[test]
-    fn terms_satisfy_the_equations_of_motion_with_a_current() {
+    fn shared_vessel_checks_with_a_current() {
         let mut m = auv();
-        let current = crate::Current {
-            speed: 0.5,
-            direction: 2.0,
-            vertical: 0.05,
-        };
         let fin = 15f64.to_radians();
-        crate::model::testing::check_vessel::<_, 17, 18, 5>(
-            &mut m,
-            current,
-            1.5,
-            50,
-            |r| {
-                SVector::<f64, 5>::from_fn(|i, _| {
-                    if i < 4 {
-                        r.uniform(-1.2 * fin, 1.2 * fin)
-                    } else {
-                        r.uniform(-300.0, 1600.0) * RPM
-                    }
-                })
+        let case = VesselCase {
+            speed: 1.5,
+            current: crate::Current {
+                speed: 0.5,
+                direction: 2.0,
+                vertical: 0.05,
             },
-            |r, a| {
-                for (i, v) in a.iter_mut().enumerate() {
-                    *v = if i < 4 {
-                        r.uniform(-fin, fin)
-                    } else {
-                        r.uniform(-200.0, 1525.0) * RPM
-                    };
-                }
-            },
-        );
-        // The views and the direct impls are one model.
-        let x = state();
-        let u = SVector::<f64, 5>::from_column_slice(&[0.2, -0.2, 0.1, -0.1, 1000.0 * RPM]);
-        assert_eq!(
-            m.euler().derivative(0.0, &x, &u).unwrap(),
-            Model::<f64, 17, 5>::derivative(&m, 0.0, &x, &u).unwrap()
-        );
-        let xq = to_quaternion_state(&x);
-        assert_eq!(
-            m.quaternion().derivative(0.0, &xq, &u).unwrap(),
-            Model::<f64, 18, 5>::derivative(&m, 0.0, &xq, &u).unwrap()
-        );
+            inputs: [
+                (-1.2 * fin, 1.2 * fin),
+                (-1.2 * fin, 1.2 * fin),
+                (-1.2 * fin, 1.2 * fin),
+                (-1.2 * fin, 1.2 * fin),
+                (-300.0 * RPM, 1600.0 * RPM),
+            ],
+            actuators: vec![
+                (-fin, fin),
+                (-fin, fin),
+                (-fin, fin),
+                (-fin, fin),
+                (-200.0 * RPM, 1525.0 * RPM),
+            ],
+            x: state(),
+            u: SVector::<f64, 5>::from_column_slice(&[0.2, -0.2, 0.1, -0.1, 1000.0 * RPM]),
+            epsilon: 1e-12,
+        };
+        check_vessel_case::<_, 17, 18, 5>(&mut m, &case);
     }
 
     #[test]
     fn signature_names_limits_and_signs() {
         use crate::model::Role;
         let m = auv();
+        check_names::<_, 17, 18, 5>(
+            &m,
+            &STATE_NAMES_EULER,
+            &STATE_NAMES_QUATERNION,
+            &INPUT_NAMES,
+        );
         let sig = m.euler().signature();
-        let names: Vec<&str> = sig.states().map(|q| q.name).collect();
-        assert_eq!(names, STATE_NAMES_EULER);
-        let names: Vec<&str> = m
-            .quaternion()
-            .signature()
-            .states()
-            .map(|q| q.name)
-            .collect();
-        assert_eq!(names, STATE_NAMES_QUATERNION);
-        let inputs: Vec<&str> = sig.inputs.iter().map(|s| s.quantity.name).collect();
-        assert_eq!(inputs, INPUT_NAMES);
         assert_eq!(sig.state_index(Role::Shaft), Some(16));
         assert_eq!(sig.input_index(Role::SternPlane), Some(2));
         let (fmin, fmax) = m.fin_servo().limits();
@@ -730,29 +642,10 @@ mod tests {
         x0[2] = 5.0;
         x0[6] = 1.5;
         x0[16] = n0;
-        let rates = |i: usize, v: f64| {
-            let mut x = x0;
-            x[12 + i] = v;
-            let mut u = SVector::<f64, 5>::zeros();
-            u[4] = n0;
-            u[i] = v;
-            Model::<f64, 17, 5>::derivative(&m, 0.0, &x, &u).unwrap()
-        };
-        let base = rates(4, n0);
-        for (i, spec) in sig.inputs.iter().enumerate() {
-            let f = rates(i, if i < 4 { 0.1 } else { 1400.0 * RPM });
-            let effect = match spec.quantity.role {
-                Role::Rudder => f[11] - base[11],
-                Role::SternPlane => f[10] - base[10],
-                Role::Shaft => f[6] - base[6],
-                _ => unreachable!(),
-            };
-            assert!(
-                effect * f64::from(spec.sign) > 0.0,
-                "input {i}: effect {effect}, sign {}",
-                spec.sign
-            );
-        }
+        let mut u0 = SVector::<f64, 5>::zeros();
+        u0[4] = n0;
+        let steps = [(0, 0.1), (1, 0.1), (2, 0.1), (3, 0.1), (4, 1400.0 * RPM)];
+        check_input_signs(&m.euler(), &x0, &u0, &steps);
     }
 
     #[test]
