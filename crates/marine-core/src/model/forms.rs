@@ -680,3 +680,63 @@ macro_rules! vessel_accessors {
 }
 
 pub(crate) use vessel_accessors;
+
+/// [`Vessel::forces`] and [`Vessel::acceleration`] of a model whose source writes its equations
+/// in the relative velocity, `M ν̇_r + C + D + g = τ + w` with `ν̇_r = ν̇ − ν̇_c` (the REMUS 100,
+/// the NPS AUV II, the torpedo, the Otter): given `terms`, the force terms with
+/// `current_inertia = 0` (an expression in the names bound to the model, the [`Body`] and the
+/// input `u`, ending in a [`Forces`]), `forces` adds `current_inertia = M ν̇_c` (field `m`) and
+/// `acceleration`, `#[inline(always)]`, is `ν̇ = ν̇_c + M⁻¹ (τ + w − C − D − g)` (field
+/// `m_inv`), equal to the default from `forces` to rounding without forming `M ν̇_c`. With
+/// `checked`, `forces` also reports a non-finite Coriolis, damping, actuator or current force.
+/// Doc lines before the closure are added to those of `acceleration`.
+macro_rules! relative_velocity_terms {
+    ($(#[$doc:meta])* |$this:ident, $body:ident, $u:ident| $terms:expr) => {
+        fn forces(
+            &$this,
+            $body: &$crate::model::Body<'_, T>,
+            $u: &[T],
+        ) -> $crate::error::Result<$crate::model::Forces<T>> {
+            let mut f = $terms;
+            f.current_inertia = $this.m * $body.nu_c_dot;
+            Ok(f)
+        }
+
+        $crate::model::relative_velocity_terms!(@acceleration $(#[$doc])* |$this, $body, $u| $terms);
+    };
+    (checked $(#[$doc:meta])* |$this:ident, $body:ident, $u:ident| $terms:expr) => {
+        fn forces(
+            &$this,
+            $body: &$crate::model::Body<'_, T>,
+            $u: &[T],
+        ) -> $crate::error::Result<$crate::model::Forces<T>> {
+            let mut f = $terms;
+            f.current_inertia = $this.m * $body.nu_c_dot;
+            for v in [&f.coriolis, &f.damping, &f.actuator, &f.current_inertia] {
+                $crate::error::check_finite("forces", v.iter())?;
+            }
+            Ok(f)
+        }
+
+        $crate::model::relative_velocity_terms!(@acceleration $(#[$doc])* |$this, $body, $u| $terms);
+    };
+    (@acceleration $(#[$doc:meta])* |$this:ident, $body:ident, $u:ident| $terms:expr) => {
+        /// `ν̇ = ν̇_c + M⁻¹ (τ + w − C − D − g)`, equal to the default from [`Vessel::forces`] to
+        /// rounding without forming `M ν̇_c`.
+        $(#[$doc])*
+        #[inline(always)]
+        fn acceleration(
+            &$this,
+            $body: &$crate::model::Body<'_, T>,
+            $u: &[T],
+            w: &nalgebra::Vector6<T>,
+        ) -> $crate::error::Result<nalgebra::Vector6<T>> {
+            let f = $terms;
+            let nu_dot = $body.nu_c_dot + $this.m_inv * f.net(w);
+            $crate::error::check_finite("nu_dot", nu_dot.iter())?;
+            Ok(nu_dot)
+        }
+    };
+}
+
+pub(crate) use relative_velocity_terms;

@@ -232,6 +232,50 @@ pub(crate) struct VesselCase<const NE: usize, const NU: usize> {
     pub(crate) epsilon: f64,
 }
 
+impl<const NE: usize, const NU: usize> VesselCase<NE, NU> {
+    /// The case at surge speed `speed` (m/s), general state `x` and input `u`, random inputs
+    /// in the boxes `inputs`, no actuator states, in the current `V_c = 0.5 m/s`, `β_c = 2 rad`,
+    /// `w_c = 0.05 m/s`, and `ν̇` to `1e-12` between the forms.
+    pub(crate) fn new(
+        speed: f64,
+        x: SVector<f64, NE>,
+        u: SVector<f64, NU>,
+        inputs: [(f64, f64); NU],
+    ) -> Self {
+        Self {
+            speed,
+            current: Current {
+                speed: 0.5,
+                direction: 2.0,
+                vertical: 0.05,
+            },
+            inputs,
+            actuators: Vec::new(),
+            x,
+            u,
+            epsilon: 1e-12,
+        }
+    }
+
+    /// The random actuator states in the boxes `actuators`.
+    pub(crate) fn actuators(mut self, actuators: Vec<(f64, f64)>) -> Self {
+        self.actuators = actuators;
+        self
+    }
+
+    /// No vertical current (a surface vessel).
+    pub(crate) fn on_the_surface(mut self) -> Self {
+        self.current.vertical = 0.0;
+        self
+    }
+
+    /// `ν̇` to `epsilon` (absolute) between the forms.
+    pub(crate) fn epsilon(mut self, epsilon: f64) -> Self {
+        self.epsilon = epsilon;
+        self
+    }
+}
+
 /// The checks every 6-DOF model passes, on `vessel`:
 /// * [`check_vessel`] at 50 random states drawn from `case` (the identity
 ///   `M ν̇ + C + D + g = τ + τ_c + w`, `M M⁻¹ = I`, feedback linearisation, both forms, the

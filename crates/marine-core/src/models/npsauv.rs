@@ -58,10 +58,10 @@
 
 use nalgebra::{Matrix2x4, Matrix3, Matrix6, SVector, Vector3, Vector6};
 
-use crate::error::{Error, Result, check_finite};
+use crate::error::{Error, Result};
 use crate::model::{
-    Body, Forces, InputSpec, Quantity, Role, Vessel, VesselSignature, vessel_accessors,
-    vessel_cast, vessel_forms,
+    Body, Forces, InputSpec, Quantity, Role, Vessel, VesselSignature, relative_velocity_terms,
+    vessel_accessors, vessel_cast, vessel_forms,
 };
 use crate::real::{Real, cst};
 use crate::restoring::restoring_rotation;
@@ -589,15 +589,6 @@ pub const SIGNATURE: VesselSignature = VesselSignature {
 impl<T: Real> Vessel<T> for NpsAuv<T> {
     vessel_accessors!(SIGNATURE);
 
-    fn forces(&self, body: &Body<'_, T>, _u: &[T]) -> Result<Forces<T>> {
-        let mut f = self.terms(body);
-        f.current_inertia = self.m * body.nu_c_dot;
-        for v in [&f.coriolis, &f.damping, &f.actuator, &f.current_inertia] {
-            check_finite("forces", v.iter())?;
-        }
-        Ok(f)
-    }
-
     fn actuator_rates(&self, body: &Body<'_, T>, u: &[T], rates: &mut [T]) -> Result<()> {
         let delta = SVector::<T, 5>::from_column_slice(&body.actuators[..5]);
         let command = SVector::<T, 5>::from_column_slice(&u[..5]);
@@ -605,19 +596,14 @@ impl<T: Real> Vessel<T> for NpsAuv<T> {
         Ok(())
     }
 
-    /// `ν̇ = ν̇_c + M⁻¹ (τ + w − C − D − g)`, equal to the default from [`Vessel::forces`] to
-    /// rounding without forming `M ν̇_c` (the model's own form).
-    ///
-    /// # Errors
-    /// [`Error::NonFinite`] (`"nu_dot"`) for a non-finite result, for example at
-    /// `u = −10⁻¹⁰` m/s, where the propulsion model is singular.
-    #[inline(always)]
-    fn acceleration(&self, body: &Body<'_, T>, _u: &[T], w: &Vector6<T>) -> Result<Vector6<T>> {
-        let f = self.terms(body);
-        let nu_dot = body.nu_c_dot + self.m_inv * f.net(w);
-        check_finite("nu_dot", nu_dot.iter())?;
-        Ok(nu_dot)
-    }
+    relative_velocity_terms!(checked
+        /// The model's own form.
+        ///
+        /// # Errors
+        /// [`Error::NonFinite`] (`"nu_dot"`) for a non-finite result, for example at
+        /// `u = −10⁻¹⁰` m/s, where the propulsion model is singular.
+        |self, body, _u| self.terms(body)
+    );
 }
 
 vessel_forms!(NpsAuv, SIGNATURE, inputs = 5, euler = 17, quaternion = 18);
@@ -675,31 +661,12 @@ mod tests {
     fn shared_vessel_checks_with_a_current() {
         let mut m = auv();
         let fin = 20f64.to_radians();
-        let case = VesselCase {
-            speed: 2.0,
-            current: crate::Current {
-                speed: 0.5,
-                direction: 2.0,
-                vertical: 0.05,
-            },
-            inputs: [
-                (-1.2 * fin, 1.2 * fin),
-                (-1.2 * fin, 1.2 * fin),
-                (-1.2 * fin, 1.2 * fin),
-                (-1.2 * fin, 1.2 * fin),
-                (300.0 * RPM, 1600.0 * RPM),
-            ],
-            actuators: vec![
-                (-fin, fin),
-                (-fin, fin),
-                (-fin, fin),
-                (-fin, fin),
-                (300.0 * RPM, 1500.0 * RPM),
-            ],
-            x: state(),
-            u: cmd([0.1, -0.05, 0.02, 0.03, 800.0 * RPM]),
-            epsilon: 1e-12,
-        };
+        let (f, n) = (1.2 * fin, RPM);
+        let inputs = [(-f, f), (-f, f), (-f, f), (-f, f), (300.0 * n, 1600.0 * n)];
+        let actuators = vec![(-fin, fin); 4];
+        let u = cmd([0.1, -0.05, 0.02, 0.03, 800.0 * RPM]);
+        let case = VesselCase::new(2.0, state(), u, inputs)
+            .actuators([actuators, vec![(300.0 * n, 1500.0 * n)]].concat());
         check_vessel_case::<_, 17, 18, 5>(&mut m, &case);
     }
 

@@ -55,8 +55,8 @@ use crate::damping::{Hydrostatics, linear_damping_from_time_constants};
 use crate::error::{Error, Result, check_finite};
 use crate::hydrodynamics::{CrossFlowDragModel, SurgeQuadratic, cross_flow_drag, surge_damping};
 use crate::model::{
-    Body, Forces, InputSpec, Role, Vessel, VesselSignature, vessel_accessors, vessel_cast,
-    vessel_forms,
+    Body, Forces, InputSpec, Role, Vessel, VesselSignature, relative_velocity_terms,
+    vessel_accessors, vessel_cast, vessel_forms,
 };
 use crate::real::{Real, cst, to_f64};
 use crate::restoring::restoring_matrix;
@@ -503,21 +503,9 @@ pub const SIGNATURE: VesselSignature = VesselSignature {
 impl<T: Real> Vessel<T> for Osv<T> {
     vessel_accessors!(SIGNATURE);
 
-    fn forces(&self, body: &Body<'_, T>, u: &[T]) -> Result<Forces<T>> {
-        let mut f = self.terms(body, &SVector::<T, 6>::from_column_slice(u))?;
-        f.current_inertia = self.m * body.nu_c_dot;
-        Ok(f)
-    }
-
-    /// `ν̇ = ν̇_c + M⁻¹ (τ + w − C − D − g)`, equal to the default from [`Vessel::forces`] to
-    /// rounding without forming `M ν̇_c`.
-    #[inline(always)]
-    fn acceleration(&self, body: &Body<'_, T>, u: &[T], w: &Vector6<T>) -> Result<Vector6<T>> {
-        let f = self.terms(body, &SVector::<T, 6>::from_column_slice(u))?;
-        let nu_dot = body.nu_c_dot + self.m_inv * f.net(w);
-        check_finite("nu_dot", nu_dot.iter())?;
-        Ok(nu_dot)
-    }
+    relative_velocity_terms!(
+        |self, body, u| self.terms(body, &SVector::<T, 6>::from_column_slice(u))?
+    );
 }
 
 vessel_forms!(Osv, SIGNATURE, inputs = 6, euler = 12, quaternion = 13);
@@ -615,28 +603,19 @@ mod tests {
     fn shared_vessel_checks_with_a_current() {
         let mut s = ship();
         let rpm = core::f64::consts::PI / 30.0;
-        let case = VesselCase {
-            speed: 4.0,
-            current: crate::Current {
-                speed: 0.5,
-                direction: 2.0,
-                vertical: 0.05,
-            },
-            inputs: [
-                (-140.0 * rpm, 140.0 * rpm),
-                (-140.0 * rpm, 140.0 * rpm),
-                (-150.0 * rpm, 150.0 * rpm),
-                (-200.0 * rpm, 200.0 * rpm),
-                (-3.0, 3.0),
-                (-3.0, 3.0),
-            ],
-            actuators: vec![],
-            x: SVector::<f64, 12>::from_column_slice(&[
-                0.0, 0.0, 0.1, 0.02, 0.01, 0.3, 3.0, 0.2, 0.0, 0.0, 0.0, 0.01,
-            ]),
-            u: u([5.0, -3.0, 12.0, 14.0, 0.1, -0.1]),
-            epsilon: 1e-12,
-        };
+        let (a, b) = (140.0 * rpm, 3.0);
+        let inputs = [
+            (-a, a),
+            (-a, a),
+            (-150.0 * rpm, 150.0 * rpm),
+            (-200.0 * rpm, 200.0 * rpm),
+            (-b, b),
+            (-b, b),
+        ];
+        let x = SVector::<f64, 12>::from_column_slice(&[
+            0.0, 0.0, 0.1, 0.02, 0.01, 0.3, 3.0, 0.2, 0.0, 0.0, 0.0, 0.01,
+        ]);
+        let case = VesselCase::new(4.0, x, u([5.0, -3.0, 12.0, 14.0, 0.1, -0.1]), inputs);
         check_vessel_case::<_, 12, 13, 6>(&mut s, &case);
         let sig = s.quaternion().signature();
         assert_eq!((sig.n_x(), sig.n_u()), (13, 6));

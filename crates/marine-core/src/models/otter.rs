@@ -80,8 +80,8 @@ use crate::error::{Error, Result, check_finite};
 use crate::hydrodynamics::{CrossFlowDragModel, added_mass_surge, cross_flow_drag, hoerner};
 use crate::math::{h_matrix, skew};
 use crate::model::{
-    Body, Forces, InputSpec, Quantity, Role, Vessel, VesselSignature, vessel_accessors,
-    vessel_cast, vessel_forms,
+    Body, Forces, InputSpec, Quantity, Role, Vessel, VesselSignature, relative_velocity_terms,
+    vessel_accessors, vessel_cast, vessel_forms,
 };
 use crate::real::{Real, cst, to_f64};
 use crate::restoring::restoring_matrix;
@@ -508,27 +508,13 @@ impl<T: Real> Vessel<T> for Otter<T> {
         })
     }
 
-    fn forces(&self, body: &Body<'_, T>, _u: &[T]) -> Result<Forces<T>> {
-        let mut f = self.terms(body)?;
-        f.current_inertia = self.m * body.nu_c_dot;
-        Ok(f)
-    }
-
     fn actuator_rates(&self, body: &Body<'_, T>, u: &[T], rates: &mut [T]) -> Result<()> {
         rates[0] = self.shaft.rate(body.actuators[0], u[0]);
         rates[1] = self.shaft.rate(body.actuators[1], u[1]);
         Ok(())
     }
 
-    /// `ν̇ = ν̇_c + M⁻¹ (τ + w − C − D − g)`, equal to the default from [`Vessel::forces`] to
-    /// rounding without forming `M ν̇_c`.
-    #[inline(always)]
-    fn acceleration(&self, body: &Body<'_, T>, _u: &[T], w: &Vector6<T>) -> Result<Vector6<T>> {
-        let f = self.terms(body)?;
-        let nu_dot = body.nu_c_dot + self.m_inv * f.net(w);
-        check_finite("nu_dot", nu_dot.iter())?;
-        Ok(nu_dot)
-    }
+    relative_velocity_terms!(|self, body, _u| self.terms(body)?);
 }
 
 vessel_forms!(Otter, SIGNATURE, inputs = 2, euler = 14, quaternion = 15);
@@ -574,19 +560,11 @@ mod tests {
     fn shared_vessel_checks_with_a_current() {
         let mut m =
             Otter::new(30.0, Vector3::new(0.1, -0.05, -0.3), Environment::default()).unwrap();
-        let case = VesselCase {
-            speed: 1.5,
-            current: crate::Current {
-                speed: 0.5,
-                direction: 2.0,
-                vertical: 0.0,
-            },
-            inputs: [(-110.0, 110.0), (-110.0, 110.0)],
-            actuators: vec![(-100.0, 105.0), (-100.0, 105.0)],
-            x: general_state(),
-            u: Vector2::new(60.0, -20.0),
-            epsilon: 1e-10,
-        };
+        let u = Vector2::new(60.0, -20.0);
+        let case = VesselCase::new(1.5, general_state(), u, [(-110.0, 110.0); 2])
+            .actuators(vec![(-100.0, 105.0); 2])
+            .on_the_surface()
+            .epsilon(1e-10);
         check_vessel_case::<_, 14, 15, 2>(&mut m, &case);
         let sig = m.euler().signature();
         assert_eq!(sig.n_x(), 14);

@@ -43,14 +43,14 @@ use nalgebra::{Matrix6, SVector, Vector3, Vector6};
 
 use crate::Environment;
 use crate::added_mass::coriolis_force_without_munk;
-use crate::error::{Error, Result, check_finite};
+use crate::error::{Error, Result};
 use crate::hydrodynamics::{
     CrossFlowDragModel, cross_flow_drag, lift_drag_force_from_velocity, spheroid_added_mass,
     spheroid_coriolis_force, spheroid_inertia, spheroid_mass, spheroid_rigid_body,
 };
 use crate::model::{
-    Body, Forces, InputSpec, Role, Vessel, VesselSignature, vessel_accessors, vessel_cast,
-    vessel_forms,
+    Body, Forces, InputSpec, Role, Vessel, VesselSignature, relative_velocity_terms,
+    vessel_accessors, vessel_cast, vessel_forms,
 };
 use crate::real::{Real, cst};
 use crate::restoring::restoring_rotation;
@@ -405,21 +405,7 @@ const N_MAX: f64 = 1525.0 * 2.0 * core::f64::consts::PI / 60.0;
 impl<T: Real> Vessel<T> for Remus100<T> {
     vessel_accessors!(SIGNATURE);
 
-    fn forces(&self, body: &Body<'_, T>, u: &[T]) -> Result<Forces<T>> {
-        let mut f = self.terms(body, u)?;
-        f.current_inertia = self.m * body.nu_c_dot;
-        Ok(f)
-    }
-
-    /// `ν̇ = ν̇_c + M⁻¹ (τ + w − C − D − g)`, equal to the default from [`Vessel::forces`] to
-    /// rounding without forming `M ν̇_c`.
-    #[inline(always)]
-    fn acceleration(&self, body: &Body<'_, T>, u: &[T], w: &Vector6<T>) -> Result<Vector6<T>> {
-        let f = self.terms(body, u)?;
-        let nu_dot = body.nu_c_dot + self.m_inv * f.net(w);
-        check_finite("nu_dot", nu_dot.iter())?;
-        Ok(nu_dot)
-    }
+    relative_velocity_terms!(|self, body, u| self.terms(body, u)?);
 }
 
 vessel_forms!(Remus100, SIGNATURE, inputs = 3, euler = 12, quaternion = 13);
@@ -456,19 +442,9 @@ mod tests {
     #[test]
     fn shared_vessel_checks_with_a_current() {
         let mut m = auv();
-        let case = VesselCase {
-            speed: 1.5,
-            current: crate::Current {
-                speed: 0.5,
-                direction: 2.0,
-                vertical: 0.05,
-            },
-            inputs: [(-0.4, 0.4), (-0.4, 0.4), (-50.0, 160.0)],
-            actuators: vec![],
-            x: euler_state(),
-            u: Vector3::new(0.1, -0.2, 1200.0 * RPM),
-            epsilon: 1e-12,
-        };
+        let inputs = [(-0.4, 0.4), (-0.4, 0.4), (-50.0, 160.0)];
+        let u = Vector3::new(0.1, -0.2, 1200.0 * RPM);
+        let case = VesselCase::new(1.5, euler_state(), u, inputs);
         check_vessel_case::<_, 12, 13, 3>(&mut m, &case);
         let sig = m.euler().signature();
         assert_eq!(sig.n_x(), 12);

@@ -83,8 +83,8 @@ use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 
 use crate::error::{Error, Result, check_finite};
 use crate::model::{
-    Body, Forces, InputSpec, Role, Vessel, VesselSignature, vessel_accessors, vessel_cast,
-    vessel_forms,
+    Body, Forces, InputSpec, Role, Vessel, VesselSignature, relative_velocity_terms,
+    vessel_accessors, vessel_cast, vessel_forms,
 };
 use crate::real::{Real, cst, to_f64};
 use crate::restoring::restoring_rotation;
@@ -560,21 +560,7 @@ pub const SIGNATURE: VesselSignature = VesselSignature {
 impl<T: Real> Vessel<T> for Remus100Prestero<T> {
     vessel_accessors!(SIGNATURE);
 
-    fn forces(&self, body: &Body<'_, T>, u: &[T]) -> Result<Forces<T>> {
-        let mut f = self.terms(&body.nu_r(), &body.rotation, u);
-        f.current_inertia = self.m * body.nu_c_dot;
-        Ok(f)
-    }
-
-    /// `ν̇ = ν̇_c + M⁻¹ (τ + w − C − D − g)`, equal to the default from [`Vessel::forces`] to
-    /// rounding without forming `M ν̇_c`.
-    #[inline(always)]
-    fn acceleration(&self, body: &Body<'_, T>, u: &[T], w: &Vector6<T>) -> Result<Vector6<T>> {
-        let f = self.terms(&body.nu_r(), &body.rotation, u);
-        let nu_dot = body.nu_c_dot + self.m_inv * f.net(w);
-        check_finite("nu_dot", nu_dot.iter())?;
-        Ok(nu_dot)
-    }
+    relative_velocity_terms!(|self, body, u| self.terms(&body.nu_r(), &body.rotation, u));
 }
 
 vessel_forms!(
@@ -823,23 +809,9 @@ mod tests {
             1.0, -2.0, 5.0, 0.1, -0.15, 0.7, 1.4, 0.1, -0.05, 0.02, -0.03, 0.05,
         ]);
         let u = Vector3::new(0.1, -0.05, 3.0);
-        let case = VesselCase {
-            speed: 1.5,
-            current: crate::Current {
-                speed: 0.5,
-                direction: 2.0,
-                vertical: 0.05,
-            },
-            inputs: [
-                (-1.2 * fin, 1.2 * fin),
-                (-1.2 * fin, 1.2 * fin),
-                (-1.0, 8.0),
-            ],
-            actuators: vec![],
-            x,
-            u,
-            epsilon: 1e-12,
-        };
+        let f = 1.2 * fin;
+        let inputs = [(-f, f), (-f, f), (-1.0, 8.0)];
+        let case = VesselCase::new(1.5, x, u, inputs);
         check_vessel_case::<_, 12, 13, 3>(&mut m, &case);
         // The net force is the trait's terms at the same ν_r and R (no current: ν_r = ν).
         let m = auv();

@@ -706,21 +706,12 @@ mod tests {
     fn shared_vessel_checks_with_a_current() {
         let mut s = Semisub::new(&RigData::mss_default(), env()).unwrap();
         let (f, m) = (2e6, 2e8);
-        let case = VesselCase {
-            speed: 0.5,
-            current: crate::Current {
-                speed: 0.5,
-                direction: 2.0,
-                vertical: 0.0,
-            },
-            inputs: [(-f, f), (-f, f), (-f, f), (-m, m), (-m, m), (-m, m)],
-            actuators: vec![],
-            x: SVector::<f64, 12>::from_column_slice(&[
-                1.0, -2.0, 0.5, 0.02, -0.01, 0.3, 0.2, 0.1, 0.05, 0.001, 0.002, 0.003,
-            ]),
-            u: SVector::<f64, 6>::from_column_slice(&[1e5, 2e5, 0.0, 1e6, 1e6, 3e6]),
-            epsilon: 1e-12,
-        };
+        let x = SVector::<f64, 12>::from_column_slice(&[
+            1.0, -2.0, 0.5, 0.02, -0.01, 0.3, 0.2, 0.1, 0.05, 0.001, 0.002, 0.003,
+        ]);
+        let tau = SVector::<f64, 6>::from_column_slice(&[1e5, 2e5, 0.0, 1e6, 1e6, 3e6]);
+        let inputs = [(-f, f), (-f, f), (-f, f), (-m, m), (-m, m), (-m, m)];
+        let case = VesselCase::new(0.5, x, tau, inputs).on_the_surface();
         check_vessel_case::<_, 12, 13, 6>(&mut s, &case);
         // The matrices are the model's.
         let nu = Vector6::new(0.3, 0.1, 0.0, 0.0, 0.0, 0.01);

@@ -65,15 +65,15 @@ use nalgebra::{Matrix6, SVector, Vector3, Vector4, Vector6};
 use crate::Environment;
 use crate::actuators::{Fin, FirstOrderLag, Propeller, PropellerCurve};
 use crate::added_mass::coriolis_force_without_munk;
-use crate::error::{Error, Result, check_finite};
+use crate::error::{Error, Result};
 use crate::hydrodynamics::{
     CrossFlowDragModel, cross_flow_drag, hoerner, lift_drag_force_from_velocity,
     spheroid_added_mass, spheroid_coriolis_force, spheroid_inertia, spheroid_mass,
     spheroid_rigid_body,
 };
 use crate::model::{
-    Body, Forces, InputSpec, Quantity, Role, Vessel, VesselSignature, vessel_accessors,
-    vessel_cast, vessel_forms,
+    Body, Forces, InputSpec, Quantity, Role, Vessel, VesselSignature, relative_velocity_terms,
+    vessel_accessors, vessel_cast, vessel_forms,
 };
 use crate::real::{Real, cst};
 use crate::restoring::restoring_rotation;
@@ -484,12 +484,6 @@ impl<T: Real> Vessel<T> for Torpedo<T> {
         Some((crate::real::to_f64(lo), crate::real::to_f64(hi)))
     }
 
-    fn forces(&self, body: &Body<'_, T>, _u: &[T]) -> Result<Forces<T>> {
-        let mut f = self.terms(body)?;
-        f.current_inertia = self.m * body.nu_c_dot;
-        Ok(f)
-    }
-
     fn actuator_rates(&self, body: &Body<'_, T>, u: &[T], rates: &mut [T]) -> Result<()> {
         let act = body.actuators;
         for i in 0..4 {
@@ -499,15 +493,7 @@ impl<T: Real> Vessel<T> for Torpedo<T> {
         Ok(())
     }
 
-    /// `ν̇ = ν̇_c + M⁻¹ (τ + w − C − D − g)`, equal to the default from [`Vessel::forces`] to
-    /// rounding without forming `M ν̇_c`.
-    #[inline(always)]
-    fn acceleration(&self, body: &Body<'_, T>, _u: &[T], w: &Vector6<T>) -> Result<Vector6<T>> {
-        let f = self.terms(body)?;
-        let nu_dot = body.nu_c_dot + self.m_inv * f.net(w);
-        check_finite("nu_dot", nu_dot.iter())?;
-        Ok(nu_dot)
-    }
+    relative_velocity_terms!(|self, body, _u| self.terms(body)?);
 }
 
 vessel_forms!(Torpedo, SIGNATURE, inputs = 5, euler = 17, quaternion = 18);
@@ -586,31 +572,12 @@ mod tests {
     fn shared_vessel_checks_with_a_current() {
         let mut m = auv();
         let fin = 15f64.to_radians();
-        let case = VesselCase {
-            speed: 1.5,
-            current: crate::Current {
-                speed: 0.5,
-                direction: 2.0,
-                vertical: 0.05,
-            },
-            inputs: [
-                (-1.2 * fin, 1.2 * fin),
-                (-1.2 * fin, 1.2 * fin),
-                (-1.2 * fin, 1.2 * fin),
-                (-1.2 * fin, 1.2 * fin),
-                (-300.0 * RPM, 1600.0 * RPM),
-            ],
-            actuators: vec![
-                (-fin, fin),
-                (-fin, fin),
-                (-fin, fin),
-                (-fin, fin),
-                (-200.0 * RPM, 1525.0 * RPM),
-            ],
-            x: state(),
-            u: SVector::<f64, 5>::from_column_slice(&[0.2, -0.2, 0.1, -0.1, 1000.0 * RPM]),
-            epsilon: 1e-12,
-        };
+        let (f, n) = (1.2 * fin, RPM);
+        let inputs = [(-f, f), (-f, f), (-f, f), (-f, f), (-300.0 * n, 1600.0 * n)];
+        let actuators = vec![(-fin, fin); 4];
+        let u = SVector::<f64, 5>::from_column_slice(&[0.2, -0.2, 0.1, -0.1, 1000.0 * RPM]);
+        let case = VesselCase::new(1.5, state(), u, inputs)
+            .actuators([actuators, vec![(-200.0 * n, 1525.0 * n)]].concat());
         check_vessel_case::<_, 17, 18, 5>(&mut m, &case);
     }
 
