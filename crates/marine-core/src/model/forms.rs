@@ -740,3 +740,21 @@ macro_rules! relative_velocity_terms {
 }
 
 pub(crate) use relative_velocity_terms;
+
+/// The state names of the quaternion form of a vessel from those of its Euler form,
+/// `[x, y, z, eta, eps1, eps2, eps3, u, v, w, p, q, r, …]` from `[x, y, z, phi, theta, psi, u, …]`
+/// (the actuator states unchanged), for a model's published name constants (`NQ = NE + 1`,
+/// checked at compile time).
+pub(crate) const fn quaternion_state_names<const NE: usize, const NQ: usize>(
+    euler: &[&'static str; NE],
+) -> [&'static str; NQ] {
+    assert!(NQ == NE + 1 && NE >= 12);
+    let head = ["x", "y", "z", "eta", "eps1", "eps2", "eps3"];
+    let mut names = [""; NQ];
+    let mut i = 0;
+    while i < NQ {
+        names[i] = if i < 7 { head[i] } else { euler[i - 1] };
+        i += 1;
+    }
+    names
+}

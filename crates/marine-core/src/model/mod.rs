@@ -63,8 +63,8 @@ pub use forms::{
     vessel_derivative_into,
 };
 pub(crate) use forms::{
-    relative_velocity_terms, vessel_accessors, vessel_derivative_sized, vessel_forms,
-    vessel_semi_implicit_euler_sized,
+    quaternion_state_names, relative_velocity_terms, vessel_accessors, vessel_derivative_sized,
+    vessel_forms, vessel_semi_implicit_euler_sized,
 };
 pub use signature::{
     EULER_STATES, FORCE_INPUTS, InputSpec, QUATERNION_STATES, Quantity, Role, Signature,

@@ -230,6 +230,9 @@ pub(crate) struct VesselCase<const NE: usize, const NU: usize> {
     /// The absolute tolerance on `ν̇` and the actuator rates between the two forms (the
     /// relative one is `1e-12`).
     pub(crate) epsilon: f64,
+    /// The model's state names (Euler and quaternion forms) and input names, if it publishes
+    /// them.
+    pub(crate) names: Option<[&'static [&'static str]; 3]>,
 }
 
 impl<const NE: usize, const NU: usize> VesselCase<NE, NU> {
@@ -254,7 +257,20 @@ impl<const NE: usize, const NU: usize> VesselCase<NE, NU> {
             x,
             u,
             epsilon: 1e-12,
+            names: None,
         }
+    }
+
+    /// The published state names of the Euler and quaternion forms and the input names, to
+    /// check against the signatures.
+    pub(crate) fn names(
+        mut self,
+        euler: &'static [&'static str],
+        quaternion: &'static [&'static str],
+        inputs: &'static [&'static str],
+    ) -> Self {
+        self.names = Some([euler, quaternion, inputs]);
+        self
     }
 
     /// The random actuator states in the boxes `actuators`.
@@ -283,7 +299,8 @@ impl<const NE: usize, const NU: usize> VesselCase<NE, NU> {
 /// * the views `Euler`/`Quaternion` and the direct `Model` impls are one model (bit for bit);
 /// * in `case.current`, the Euler and quaternion derivatives at `case.x` agree: `ν̇` and the
 ///   actuator rates (`case.epsilon`, relative `1e-12`), `ṗ` (`1e-12`), and `q̇ = T(q) ω`
-///   (`1e-14`).
+///   (`1e-14`);
+/// * the state names of both forms and the input names are those given ([`VesselCase::names`]).
 pub(crate) fn check_vessel_case<V, const NE: usize, const NQ: usize, const NU: usize>(
     vessel: &mut V,
     case: &VesselCase<NE, NU>,
@@ -329,6 +346,32 @@ pub(crate) fn check_vessel_case<V, const NE: usize, const NQ: usize, const NU: u
     let omega = Vector3::new(x[9], x[10], x[11]);
     let qd = quaternion::derivative(&q, &omega);
     approx::assert_relative_eq!(fq.fixed_rows::<4>(3).into_owned(), qd, epsilon = 1e-14);
+    if let Some([euler_names, quaternion_names, input_names]) = case.names {
+        check_names::<V, NE, NQ, NU>(vessel, euler_names, quaternion_names, input_names);
+    }
+}
+
+/// The derivative of a model on `f32` at the surge speed `surge` (m/s, every other state zero
+/// but the actuator states `actuators`) under `u`, asserted finite.
+pub(crate) fn finite_f32_derivative<M, const NX: usize, const NU: usize>(
+    model: &M,
+    surge: f32,
+    actuators: &[f32],
+    u: &SVector<f32, NU>,
+) -> SVector<f32, NX>
+where
+    M: Model<f32, NX, NU>,
+{
+    let k = model.position_len();
+    let mut x = SVector::<f32, NX>::zeros();
+    if model.quaternion_index().is_some() {
+        x[3] = 1.0;
+    }
+    x[k] = surge;
+    x.as_mut_slice()[k + 6..k + 6 + actuators.len()].copy_from_slice(actuators);
+    let f = model.derivative(0.0, &x, u).unwrap();
+    assert!(f.iter().all(|v| v.is_finite()), "{f}");
+    f
 }
 
 /// Asserts the state names of both forms and the input names of the signature.

@@ -73,10 +73,8 @@ pub const STATE_NAMES_EULER: [&str; 17] = [
     "delta_bp", "delta_bs", "n",
 ];
 /// Names of the 18 quaternion states `[p; q; ν; δ]` (scalar-first quaternion at index 3).
-pub const STATE_NAMES_QUATERNION: [&str; 18] = [
-    "x", "y", "z", "eta", "eps1", "eps2", "eps3", "u", "v", "w", "p", "q", "r", "delta_r",
-    "delta_s", "delta_bp", "delta_bs", "n",
-];
+pub const STATE_NAMES_QUATERNION: [&str; 18] =
+    crate::model::quaternion_state_names::<17, 18>(&STATE_NAMES_EULER);
 /// Names of the five inputs: commanded rudder, stern-plane, port and starboard bow-plane angles
 /// (rad) and propeller speed (rad/s).
 pub const INPUT_NAMES: [&str; 5] = ["delta_r_c", "delta_s_c", "delta_bp_c", "delta_bs_c", "n_c"];
@@ -620,7 +618,8 @@ mod tests {
     use crate::integrators::FixedStep;
     use crate::model::Model;
     use crate::model::testing::{
-        VesselCase, check_input_signs, check_names, check_vessel_case, to_quaternion_state,
+        VesselCase, check_input_signs, check_vessel_case, finite_f32_derivative,
+        to_quaternion_state,
     };
     use crate::simulation::simulate;
     use approx::assert_relative_eq;
@@ -666,7 +665,8 @@ mod tests {
         let actuators = vec![(-fin, fin); 4];
         let u = cmd([0.1, -0.05, 0.02, 0.03, 800.0 * RPM]);
         let case = VesselCase::new(2.0, state(), u, inputs)
-            .actuators([actuators, vec![(300.0 * n, 1500.0 * n)]].concat());
+            .actuators([actuators, vec![(300.0 * n, 1500.0 * n)]].concat())
+            .names(&STATE_NAMES_EULER, &STATE_NAMES_QUATERNION, &INPUT_NAMES);
         check_vessel_case::<_, 17, 18, 5>(&mut m, &case);
     }
 
@@ -674,12 +674,6 @@ mod tests {
     fn signature_names_limits_and_signs() {
         use crate::model::Role;
         let m = auv();
-        check_names::<_, 17, 18, 5>(
-            &m,
-            &STATE_NAMES_EULER,
-            &STATE_NAMES_QUATERNION,
-            &INPUT_NAMES,
-        );
         let sig = m.euler().signature();
         assert_eq!(sig.n_x(), 17);
         assert_eq!(sig.state_index(Role::Shaft), Some(16));
@@ -850,10 +844,7 @@ mod tests {
     #[test]
     fn runs_in_f32() {
         let m = NpsAuv::<f32>::new(Environment::default()).unwrap();
-        let mut x = SVector::<f32, 17>::zeros();
-        x[6] = 1.5;
-        x[16] = 50.0;
-        let f = Model::<f32, 17, 5>::derivative(&m, 0.0, &x, &SVector::repeat(0.05)).unwrap();
-        assert!(f.iter().all(|v| v.is_finite()));
+        let actuators = [0.0, 0.0, 0.0, 0.0, 50.0];
+        finite_f32_derivative::<_, 17, 5>(&m, 1.5, &actuators, &SVector::repeat(0.05));
     }
 }

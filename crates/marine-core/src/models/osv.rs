@@ -511,9 +511,8 @@ impl<T: Real> Vessel<T> for Osv<T> {
 vessel_forms!(Osv, SIGNATURE, inputs = 6, euler = 12, quaternion = 13);
 
 /// Names of the 13 quaternion states `[p; q; ν]` (scalar-first quaternion at index 3).
-pub const STATE_NAMES_QUATERNION: [&str; 13] = [
-    "x", "y", "z", "eta", "eps1", "eps2", "eps3", "u", "v", "w", "p", "q", "r",
-];
+pub const STATE_NAMES_QUATERNION: [&str; 13] =
+    crate::model::quaternion_state_names::<12, 13>(&STATE_NAMES);
 
 /// The OSV parameters on another scalar, every field converted (same units).
 impl<T: Real> crate::model::Cast for OsvParameters<T> {
@@ -587,7 +586,7 @@ mod tests {
     use super::*;
     use crate::integrators::FixedStep;
     use crate::model::Model;
-    use crate::model::testing::{VesselCase, check_vessel_case};
+    use crate::model::testing::{VesselCase, check_vessel_case, finite_f32_derivative};
     use crate::simulation::simulate;
     use approx::assert_relative_eq;
 
@@ -615,7 +614,11 @@ mod tests {
         let x = SVector::<f64, 12>::from_column_slice(&[
             0.0, 0.0, 0.1, 0.02, 0.01, 0.3, 3.0, 0.2, 0.0, 0.0, 0.0, 0.01,
         ]);
-        let case = VesselCase::new(4.0, x, u([5.0, -3.0, 12.0, 14.0, 0.1, -0.1]), inputs);
+        let case = VesselCase::new(4.0, x, u([5.0, -3.0, 12.0, 14.0, 0.1, -0.1]), inputs).names(
+            &STATE_NAMES,
+            &STATE_NAMES_QUATERNION,
+            &INPUT_NAMES,
+        );
         check_vessel_case::<_, 12, 13, 6>(&mut s, &case);
         let sig = s.quaternion().signature();
         assert_eq!((sig.n_x(), sig.n_u()), (13, 6));
@@ -749,15 +752,7 @@ mod tests {
     #[test]
     fn runs_in_f32() {
         let s = Osv::<f32>::new(OsvParameters::default(), Environment::default()).unwrap();
-        let mut x = SVector::<f32, 12>::zeros();
-        x[6] = 2.0;
-        let f = s
-            .derivative(
-                0.0,
-                &x,
-                &SVector::<f32, 6>::from_column_slice(&[5.0, 5.0, 10.0, 10.0, 0.1, 0.1]),
-            )
-            .unwrap();
-        assert!(f.iter().all(|v| v.is_finite()));
+        let u = SVector::<f32, 6>::from_column_slice(&[5.0, 5.0, 10.0, 10.0, 0.1, 0.1]);
+        finite_f32_derivative::<_, 12, 6>(&s, 2.0, &[], &u);
     }
 }

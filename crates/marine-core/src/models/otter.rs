@@ -92,9 +92,8 @@ pub const STATE_NAMES_EULER: [&str; 14] = [
     "x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r", "n1", "n2",
 ];
 /// Names of the 15 quaternion states `[p; q; ν; n₁, n₂]` (scalar-first quaternion at index 3).
-pub const STATE_NAMES_QUATERNION: [&str; 15] = [
-    "x", "y", "z", "eta", "eps1", "eps2", "eps3", "u", "v", "w", "p", "q", "r", "n1", "n2",
-];
+pub const STATE_NAMES_QUATERNION: [&str; 15] =
+    crate::model::quaternion_state_names::<14, 15>(&STATE_NAMES_EULER);
 /// Names of the two inputs: commanded shaft speeds of the port (left) and starboard (right)
 /// propellers (rad/s).
 pub const INPUT_NAMES: [&str; 2] = ["n1_cmd", "n2_cmd"];
@@ -564,6 +563,7 @@ mod tests {
         let case = VesselCase::new(1.5, general_state(), u, [(-110.0, 110.0); 2])
             .actuators(vec![(-100.0, 105.0); 2])
             .on_the_surface()
+            .names(&STATE_NAMES_EULER, &STATE_NAMES_QUATERNION, &INPUT_NAMES)
             .epsilon(1e-10);
         check_vessel_case::<_, 14, 15, 2>(&mut m, &case);
         let sig = m.euler().signature();

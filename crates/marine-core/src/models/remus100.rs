@@ -60,9 +60,8 @@ pub const STATE_NAMES_EULER: [&str; 12] = [
     "x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r",
 ];
 /// Names of the 13 quaternion states `[p; q; ν]` (scalar-first quaternion at index 3), in order.
-pub const STATE_NAMES_QUATERNION: [&str; 13] = [
-    "x", "y", "z", "eta", "eps1", "eps2", "eps3", "u", "v", "w", "p", "q", "r",
-];
+pub const STATE_NAMES_QUATERNION: [&str; 13] =
+    crate::model::quaternion_state_names::<12, 13>(&STATE_NAMES_EULER);
 /// Names of the three inputs: rudder angle (rad), stern-plane angle (rad), propeller speed (rad/s).
 pub const INPUT_NAMES: [&str; 3] = ["delta_r", "delta_s", "n"];
 
@@ -423,7 +422,9 @@ mod tests {
     use crate::integrators::FixedStep;
     use crate::kinematics::euler;
     use crate::model::Model;
-    use crate::model::testing::{VesselCase, check_vessel_case, to_quaternion_state};
+    use crate::model::testing::{
+        VesselCase, check_vessel_case, finite_f32_derivative, to_quaternion_state,
+    };
     use crate::simulation::simulate;
     use approx::assert_relative_eq;
 
@@ -444,7 +445,11 @@ mod tests {
         let mut m = auv();
         let inputs = [(-0.4, 0.4), (-0.4, 0.4), (-50.0, 160.0)];
         let u = Vector3::new(0.1, -0.2, 1200.0 * RPM);
-        let case = VesselCase::new(1.5, euler_state(), u, inputs);
+        let case = VesselCase::new(1.5, euler_state(), u, inputs).names(
+            &STATE_NAMES_EULER,
+            &STATE_NAMES_QUATERNION,
+            &INPUT_NAMES,
+        );
         check_vessel_case::<_, 12, 13, 3>(&mut m, &case);
         let sig = m.euler().signature();
         assert_eq!(sig.n_x(), 12);
@@ -576,16 +581,9 @@ mod tests {
     #[test]
     fn builds_and_runs_in_f32() {
         let m = Remus100::<f32>::new(Environment::default()).unwrap();
-        let mut x = SVector::<f32, 12>::zeros();
-        x[6] = 1.5;
-        let f =
-            Model::<f32, 12, 3>::derivative(&m, 0.0, &x, &Vector3::new(0.1, 0.1, 100.0)).unwrap();
-        assert!(f.iter().all(|v| v.is_finite()));
-        let mut xq = SVector::<f32, 13>::zeros();
-        xq[3] = 1.0;
-        xq[7] = 1.5;
-        let fq =
-            Model::<f32, 13, 3>::derivative(&m, 0.0, &xq, &Vector3::new(0.1, 0.1, 100.0)).unwrap();
+        let u = Vector3::new(0.1, 0.1, 100.0);
+        let f = finite_f32_derivative::<_, 12, 3>(&m, 1.5, &[], &u);
+        let fq = finite_f32_derivative::<_, 13, 3>(&m, 1.5, &[], &u);
         assert!((f[6] - fq[7]).abs() < 1e-4);
     }
 }

@@ -587,7 +587,9 @@ mod tests {
     use super::*;
     use crate::integrators::FixedStep;
     use crate::model::Model;
-    use crate::model::testing::{VesselCase, check_input_signs, check_names, check_vessel_case};
+    use crate::model::testing::{
+        VesselCase, check_input_signs, check_vessel_case, finite_f32_derivative,
+    };
     use crate::simulation::simulate;
     use approx::assert_relative_eq;
 
@@ -811,7 +813,11 @@ mod tests {
         let u = Vector3::new(0.1, -0.05, 3.0);
         let f = 1.2 * fin;
         let inputs = [(-f, f), (-f, f), (-1.0, 8.0)];
-        let case = VesselCase::new(1.5, x, u, inputs);
+        let case = VesselCase::new(1.5, x, u, inputs).names(
+            &STATE_NAMES_EULER,
+            &STATE_NAMES_QUATERNION,
+            &INPUT_NAMES,
+        );
         check_vessel_case::<_, 12, 13, 3>(&mut m, &case);
         // The net force is the trait's terms at the same ν_r and R (no current: ν_r = ν).
         let m = auv();
@@ -836,12 +842,6 @@ mod tests {
     fn signature_names_limits_and_signs() {
         use crate::model::Role;
         let m = auv();
-        check_names::<_, 12, 13, 3>(
-            &m,
-            &STATE_NAMES_EULER,
-            &STATE_NAMES_QUATERNION,
-            &INPUT_NAMES,
-        );
         let sig = m.euler().signature();
         assert_eq!(sig.input_index(Role::Force(0)), Some(2));
         assert_eq!(sig.inputs[0].max, MAX_FIN_ANGLE);
@@ -912,10 +912,6 @@ mod tests {
         x[4] = core::f64::consts::FRAC_PI_2;
         assert!(Model::<f64, 12, 3>::derivative(&m, 0.0, &x, &Vector3::zeros()).is_err());
         let m32 = Remus100Prestero::<f32>::new(Environment::default()).unwrap();
-        let mut x = SVector::<f32, 12>::zeros();
-        x[6] = 1.5;
-        let f =
-            Model::<f32, 12, 3>::derivative(&m32, 0.0, &x, &Vector3::new(0.1, 0.1, 3.86)).unwrap();
-        assert!(f.iter().all(|v| v.is_finite()));
+        finite_f32_derivative::<_, 12, 3>(&m32, 1.5, &[], &Vector3::new(0.1, 0.1, 3.86));
     }
 }

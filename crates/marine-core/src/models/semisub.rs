@@ -77,9 +77,8 @@ pub const STATE_NAMES: [&str; 12] = [
     "x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r",
 ];
 /// Names of the 13 quaternion states `[p; q; ν]` (scalar-first quaternion at index 3).
-pub const STATE_NAMES_QUATERNION: [&str; 13] = [
-    "x", "y", "z", "eta", "eps1", "eps2", "eps3", "u", "v", "w", "p", "q", "r",
-];
+pub const STATE_NAMES_QUATERNION: [&str; 13] =
+    crate::model::quaternion_state_names::<12, 13>(&STATE_NAMES);
 /// Names of the six inputs `τ = [X, Y, Z, K, M, N]` (N, N·m).
 pub const INPUT_NAMES: [&str; 6] = ["X", "Y", "Z", "K", "M", "N"];
 
@@ -711,7 +710,11 @@ mod tests {
         ]);
         let tau = SVector::<f64, 6>::from_column_slice(&[1e5, 2e5, 0.0, 1e6, 1e6, 3e6]);
         let inputs = [(-f, f), (-f, f), (-f, f), (-m, m), (-m, m), (-m, m)];
-        let case = VesselCase::new(0.5, x, tau, inputs).on_the_surface();
+        let case = VesselCase::new(0.5, x, tau, inputs).on_the_surface().names(
+            &STATE_NAMES,
+            &STATE_NAMES_QUATERNION,
+            &INPUT_NAMES,
+        );
         check_vessel_case::<_, 12, 13, 6>(&mut s, &case);
         // The matrices are the model's.
         let nu = Vector6::new(0.3, 0.1, 0.0, 0.0, 0.0, 0.01);

@@ -100,26 +100,8 @@ pub const STATE_NAMES_EULER: [&str; 17] = [
     "n",
 ];
 /// Names of the 18 quaternion states `[p; q; ν; δ₁…δ₄; n]` (scalar-first quaternion at index 3).
-pub const STATE_NAMES_QUATERNION: [&str; 18] = [
-    "x",
-    "y",
-    "z",
-    "eta",
-    "eps1",
-    "eps2",
-    "eps3",
-    "u",
-    "v",
-    "w",
-    "p",
-    "q",
-    "r",
-    "delta_r_top",
-    "delta_r_bottom",
-    "delta_s_port",
-    "delta_s_starboard",
-    "n",
-];
+pub const STATE_NAMES_QUATERNION: [&str; 18] =
+    crate::model::quaternion_state_names::<17, 18>(&STATE_NAMES_EULER);
 /// Names of the five inputs: four fin-angle commands (rad) and the shaft-speed command (rad/s),
 /// in PythonVehicleSimulator's order.
 pub const INPUT_NAMES: [&str; 5] = [
@@ -517,7 +499,9 @@ mod tests {
     use crate::integrators::FixedStep;
     use crate::kinematics::euler;
     use crate::model::Model;
-    use crate::model::testing::{VesselCase, check_input_signs, check_names, check_vessel_case};
+    use crate::model::testing::{
+        VesselCase, check_input_signs, check_vessel_case, finite_f32_derivative,
+    };
     use crate::simulation::simulate;
     use approx::assert_relative_eq;
     use core::f64::consts::PI;
@@ -577,7 +561,8 @@ mod tests {
         let actuators = vec![(-fin, fin); 4];
         let u = SVector::<f64, 5>::from_column_slice(&[0.2, -0.2, 0.1, -0.1, 1000.0 * RPM]);
         let case = VesselCase::new(1.5, state(), u, inputs)
-            .actuators([actuators, vec![(-200.0 * n, 1525.0 * n)]].concat());
+            .actuators([actuators, vec![(-200.0 * n, 1525.0 * n)]].concat())
+            .names(&STATE_NAMES_EULER, &STATE_NAMES_QUATERNION, &INPUT_NAMES);
         check_vessel_case::<_, 17, 18, 5>(&mut m, &case);
     }
 
@@ -585,12 +570,6 @@ mod tests {
     fn signature_names_limits_and_signs() {
         use crate::model::Role;
         let m = auv();
-        check_names::<_, 17, 18, 5>(
-            &m,
-            &STATE_NAMES_EULER,
-            &STATE_NAMES_QUATERNION,
-            &INPUT_NAMES,
-        );
         let sig = m.euler().signature();
         assert_eq!(sig.state_index(Role::Shaft), Some(16));
         assert_eq!(sig.input_index(Role::SternPlane), Some(2));
@@ -686,11 +665,8 @@ mod tests {
     #[test]
     fn runs_in_f32() {
         let m = Torpedo::<f32>::new(Environment::default()).unwrap();
-        let mut x = SVector::<f32, 17>::zeros();
-        x[6] = 1.5;
-        x[16] = 100.0;
-        let f = Model::<f32, 17, 5>::derivative(&m, 0.0, &x, &SVector::repeat(0.1)).unwrap();
-        assert!(f.iter().all(|v| v.is_finite()));
+        let actuators = [0.0, 0.0, 0.0, 0.0, 100.0];
+        let f = finite_f32_derivative::<_, 17, 5>(&m, 1.5, &actuators, &SVector::repeat(0.1));
         assert!(f[6] > 0.0);
     }
 
