@@ -592,14 +592,14 @@ macro_rules! vessel_forms {
 pub(crate) use vessel_forms;
 
 /// The five accessor methods of a [`Vessel`] impl for a model that stores its signature in a
-/// constant and `M`, `M⁻¹` and the environment in the fields `m`, `m_inv` and `env` (every 6-DOF
-/// library model): `signature`, `mass_matrix`, `inverse_mass_matrix`, `environment`,
+/// constant, its [`Inertia`](super::Inertia) in the field `inertia` and the environment in the
+/// field `env` (every 6-DOF library model): `signature`, `mass_matrix`, `inverse_mass_matrix`, `environment`,
 /// `set_current`.
 ///
 /// `vessel_accessors!(inherent: name, …)` writes instead the inherent getters of the same
 /// fields, documented once here, for the names listed (each may carry more doc lines before
-/// it): `environment` (`&self.env`), `mass_matrix` (`&self.m`, `M = M_RB + M_A`),
-/// `rigid_body_mass_matrix` (`&self.m_rb`), `added_mass_matrix` (`&self.m_a`), `weight`
+/// it): `environment` (`&self.env`), `mass_matrix` (`M = M_RB + M_A` of `self.inertia`),
+/// `rigid_body_mass_matrix` (its `M_RB`), `added_mass_matrix` (its `M_A`), `weight`
 /// (`self.weight`, `W = m g`), `damping_matrix` (`&self.d`) and `restoring_matrix`
 /// (`&self.g`). They return references where the [`Vessel`] methods of the same names return
 /// values, and take precedence over them in method calls.
@@ -618,21 +618,21 @@ macro_rules! vessel_accessors {
         /// The constant system inertia matrix `M = M_RB + M_A` about the CO (kg, kg·m, kg·m²).
         $(#[$doc])*
         pub fn mass_matrix(&self) -> &nalgebra::Matrix6<T> {
-            &self.m
+            &self.inertia.m
         }
     };
     (@getter $(#[$doc:meta])* rigid_body_mass_matrix) => {
         /// The rigid-body mass matrix `M_RB` about the CO (kg, kg·m, kg·m²).
         $(#[$doc])*
         pub fn rigid_body_mass_matrix(&self) -> &nalgebra::Matrix6<T> {
-            &self.m_rb
+            &self.inertia.m_rb
         }
     };
     (@getter $(#[$doc:meta])* added_mass_matrix) => {
         /// The added-mass matrix `M_A = −[X_u̇ … ; … ; N_ṙ]` about the CO (kg, kg·m, kg·m²).
         $(#[$doc])*
         pub fn added_mass_matrix(&self) -> &nalgebra::Matrix6<T> {
-            &self.m_a
+            &self.inertia.m_a
         }
     };
     (@getter $(#[$doc:meta])* weight) => {
@@ -662,11 +662,11 @@ macro_rules! vessel_accessors {
         }
 
         fn mass_matrix(&self) -> nalgebra::Matrix6<T> {
-            self.m
+            self.inertia.m
         }
 
         fn inverse_mass_matrix(&self) -> nalgebra::Matrix6<T> {
-            self.m_inv
+            self.inertia.m_inv
         }
 
         fn environment(&self) -> &$crate::Environment<T> {
@@ -685,9 +685,9 @@ pub(crate) use vessel_accessors;
 /// in the relative velocity, `M ν̇_r + C + D + g = τ + w` with `ν̇_r = ν̇ − ν̇_c` (the REMUS 100,
 /// the NPS AUV II, the torpedo, the Otter): given `terms`, the force terms with
 /// `current_inertia = 0` (an expression in the names bound to the model, the [`Body`] and the
-/// input `u`, ending in a [`Forces`]), `forces` adds `current_inertia = M ν̇_c` (field `m`) and
-/// `acceleration`, `#[inline(always)]`, is `ν̇ = ν̇_c + M⁻¹ (τ + w − C − D − g)` (field
-/// `m_inv`), equal to the default from `forces` to rounding without forming `M ν̇_c`. With
+/// input `u`, ending in a [`Forces`]), `forces` adds `current_inertia = M ν̇_c` and
+/// `acceleration`, `#[inline(always)]`, is `ν̇ = ν̇_c + M⁻¹ (τ + w − C − D − g)` (`M` and `M⁻¹`
+/// from the field `inertia`), equal to the default from `forces` to rounding without forming `M ν̇_c`. With
 /// `checked`, `forces` also reports a non-finite Coriolis, damping, actuator or current force.
 /// Doc lines before the closure are added to those of `acceleration`.
 macro_rules! relative_velocity_terms {
@@ -698,7 +698,7 @@ macro_rules! relative_velocity_terms {
             $u: &[T],
         ) -> $crate::error::Result<$crate::model::Forces<T>> {
             let mut f = $terms;
-            f.current_inertia = $this.m * $body.nu_c_dot;
+            f.current_inertia = $this.inertia.m * $body.nu_c_dot;
             Ok(f)
         }
 
@@ -711,7 +711,7 @@ macro_rules! relative_velocity_terms {
             $u: &[T],
         ) -> $crate::error::Result<$crate::model::Forces<T>> {
             let mut f = $terms;
-            f.current_inertia = $this.m * $body.nu_c_dot;
+            f.current_inertia = $this.inertia.m * $body.nu_c_dot;
             for v in [&f.coriolis, &f.damping, &f.actuator, &f.current_inertia] {
                 $crate::error::check_finite("forces", v.iter())?;
             }
@@ -732,7 +732,7 @@ macro_rules! relative_velocity_terms {
             w: &nalgebra::Vector6<T>,
         ) -> $crate::error::Result<nalgebra::Vector6<T>> {
             let f = $terms;
-            let nu_dot = $body.nu_c_dot + $this.m_inv * f.net(w);
+            let nu_dot = $body.nu_c_dot + $this.inertia.m_inv * f.net(w);
             $crate::error::check_finite("nu_dot", nu_dot.iter())?;
             Ok(nu_dot)
         }

@@ -69,6 +69,7 @@ pub(crate) use forms::{
 pub use signature::{
     EULER_STATES, FORCE_INPUTS, InputSpec, QUATERNION_STATES, Quantity, Role, Signature,
 };
+pub(crate) use vessel::Inertia;
 pub use vessel::{Body, Forces, TimeVaryingCurrent, Vessel, VesselSignature, replace_current};
 
 use nalgebra::{SVector, Vector6};

@@ -326,6 +326,73 @@ impl<T: Real, V: Vessel<T> + ?Sized> Vessel<T> for alloc::boxed::Box<V> {
     }
 }
 
+/// The constant inertia of a 6-DOF model about the CO, formed once when the model is built:
+/// the rigid-body mass matrix `M_RB`, the added mass `M_A`, the system inertia
+/// `M = M_RB + M_A` and its inverse `M⁻¹` (kg, kg·m, kg·m²). Every 6-DOF library model keeps
+/// one in its field `inertia`, which `vessel_accessors!` and `relative_velocity_terms!` read.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Inertia<T: Real> {
+    /// `M_RB` about the CO.
+    pub(crate) m_rb: Matrix6<T>,
+    /// `M_A` about the CO.
+    pub(crate) m_a: Matrix6<T>,
+    /// `M = M_RB + M_A`.
+    pub(crate) m: Matrix6<T>,
+    /// `M⁻¹`.
+    pub(crate) m_inv: Matrix6<T>,
+}
+
+impl<T: Real> Inertia<T> {
+    /// `M = M_RB + M_A` and `M⁻¹`.
+    ///
+    /// # Errors
+    /// [`Error::NotPositiveDefinite`] (`"M"`) if `M` cannot be inverted.
+    pub(crate) fn new(m_rb: Matrix6<T>, m_a: Matrix6<T>) -> Result<Self> {
+        let m = m_rb + m_a;
+        let m_inv = m
+            .try_inverse()
+            .ok_or(Error::NotPositiveDefinite { name: "M" })?;
+        Ok(Self {
+            m_rb,
+            m_a,
+            m,
+            m_inv,
+        })
+    }
+
+    /// [`Inertia::new`] for an `M` that must be positive definite (a Cholesky factor exists).
+    ///
+    /// # Errors
+    /// [`Error::NotPositiveDefinite`] (`"M_RB + M_A"`) if it is not, or cannot be inverted.
+    pub(crate) fn positive_definite(m_rb: Matrix6<T>, m_a: Matrix6<T>) -> Result<Self> {
+        let m = m_rb + m_a;
+        if m.cholesky().is_none() {
+            return Err(Error::NotPositiveDefinite { name: "M_RB + M_A" });
+        }
+        let m_inv = m
+            .try_inverse()
+            .ok_or(Error::NotPositiveDefinite { name: "M_RB + M_A" })?;
+        Ok(Self {
+            m_rb,
+            m_a,
+            m,
+            m_inv,
+        })
+    }
+
+    /// The four matrices on `S`, each element converted by
+    /// [`recast`](crate::model::recast) (`M⁻¹` converted, not recomputed).
+    pub(crate) fn cast<S: Real>(&self) -> Inertia<S> {
+        let c = |a: &Matrix6<T>| a.map(super::recast::<T, S>);
+        Inertia {
+            m_rb: c(&self.m_rb),
+            m_a: c(&self.m_a),
+            m: c(&self.m),
+            m_inv: c(&self.m_inv),
+        }
+    }
+}
+
 /// Checks a current and stores it in `env` (for [`Vessel::set_current`] implementations).
 ///
 /// # Errors

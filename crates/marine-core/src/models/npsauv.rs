@@ -60,8 +60,8 @@ use nalgebra::{Matrix2x4, Matrix3, Matrix6, SVector, Vector3, Vector6};
 
 use crate::error::{Error, Result};
 use crate::model::{
-    Body, Forces, InputSpec, Quantity, Role, Vessel, VesselSignature, relative_velocity_terms,
-    vessel_accessors, vessel_cast, vessel_forms,
+    Body, Forces, Inertia, InputSpec, Quantity, Role, Vessel, VesselSignature,
+    relative_velocity_terms, vessel_accessors, vessel_cast, vessel_forms,
 };
 use crate::real::{Real, cst};
 use crate::restoring::restoring_rotation;
@@ -237,10 +237,7 @@ pub struct NpsAuv<T: Real = f64> {
     r5: T,
     /// `M_RB` with `I_x = 2038`, `I_y = I_z = 13 587`, `I_xy = I_yz = I_xz = −13.58` kg·m²
     /// (npsauv.m), `M_A = ½ρL³ T⁻¹ (−[derivatives]) T⁻¹`, `M`, `M⁻¹`.
-    m_rb: Matrix6<T>,
-    m_a: Matrix6<T>,
-    m: Matrix6<T>,
-    m_inv: Matrix6<T>,
+    inertia: Inertia<T>,
     /// Cross-flow drag: `C_dy = 0.5`, `C_dz = 0.6`, mean height and width 0.53 m (npsauv.m).
     cd_y: T,
     cd_z: T,
@@ -277,8 +274,8 @@ impl<T: Real> NpsAuv<T> {
         );
         let (ix, iy, iz) = (c(2038.0), c(13587.0), c(13587.0));
         let (ixy, iyz, ixz) = (c(-13.58), c(-13.58), c(-13.58));
-        let inertia = Matrix3::new(ix, -ixy, -ixz, -ixy, iy, -iyz, -ixz, -iyz, iz);
-        let m_rb = crate::rigid_body::mass_matrix(mass, &r_bg, &inertia);
+        let i_o = Matrix3::new(ix, -ixy, -ixz, -ixy, iy, -iyz, -ixz, -iyz, iz);
+        let m_rb = crate::rigid_body::mass_matrix(mass, &r_bg, &i_o);
         let z = T::zero();
         #[rustfmt::skip]
         let derivs = Matrix6::new(
@@ -298,10 +295,7 @@ impl<T: Real> NpsAuv<T> {
             length,
         ));
         let m_a = t_inv * (-derivs) * t_inv * r3;
-        let m = m_rb + m_a;
-        let m_inv = m
-            .try_inverse()
-            .ok_or(Error::NotPositiveDefinite { name: "M" })?;
+        let inertia = Inertia::new(m_rb, m_a)?;
         let fin = c(20.0) * T::pi() / c(180.0);
         let n_max = c(1500.0) * T::two_pi() / c(60.0);
         Ok(Self {
@@ -315,10 +309,7 @@ impl<T: Real> NpsAuv<T> {
             r3,
             r4,
             r5,
-            m_rb,
-            m_a,
-            m,
-            m_inv,
+            inertia,
             cd_y: c(0.5),
             cd_z: c(0.6),
             height: c(0.53),
@@ -481,7 +472,7 @@ impl<T: Real> NpsAuv<T> {
 
         let tau_cf = self.cross_flow(vr, wr, q, rr);
         Forces {
-            coriolis: coriolis::force(&self.m_rb, &nu_r),
+            coriolis: coriolis::force(&self.inertia.m_rb, &nu_r),
             damping: -(tau_hydro + tau_cf),
             restoring: restoring_rotation(
                 self.weight,
@@ -720,7 +711,7 @@ mod tests {
     fn rigid_body_coriolis_is_newton_euler_and_does_no_work() {
         let m = auv();
         let nu = Vector6::new(1.2, 0.3, -0.4, 0.2, -0.3, 0.25);
-        let ours = -coriolis::force(&m.m_rb, &nu);
+        let ours = -coriolis::force(&m.inertia.m_rb, &nu);
         assert_relative_eq!(nu.dot(&ours), 0.0, epsilon = 1e-9);
         let fixed = mss_rigid_body(&m, &nu, true);
         assert_relative_eq!(ours, fixed, epsilon = 1e-9, max_relative = 1e-12);

@@ -55,7 +55,7 @@ use crate::damping::{Hydrostatics, linear_damping_from_time_constants};
 use crate::error::{Error, Result, check_finite};
 use crate::hydrodynamics::{CrossFlowDragModel, SurgeQuadratic, cross_flow_drag, surge_damping};
 use crate::model::{
-    Body, Forces, InputSpec, Role, Vessel, VesselSignature, relative_velocity_terms,
+    Body, Forces, Inertia, InputSpec, Role, Vessel, VesselSignature, relative_velocity_terms,
     vessel_accessors, vessel_cast, vessel_forms,
 };
 use crate::real::{Real, cst, to_f64};
@@ -180,9 +180,7 @@ pub struct Osv<T: Real = f64> {
     wetted_surface: T,
     gm: Vector2<T>,
     body: RigidBody<T>,
-    m_rb: Matrix6<T>,
-    m: Matrix6<T>,
-    m_inv: Matrix6<T>,
+    inertia: Inertia<T>,
     d: Matrix6<T>,
     g: Matrix6<T>,
     k_thr: Vector4<T>,
@@ -294,13 +292,7 @@ impl<T: Real> Osv<T> {
         let inertia = inertia_from_radii_of_gyration(mass, &p.radii_of_gyration);
         let body = RigidBody::new(mass, p.r_bg, inertia)?;
         let m_rb = *body.mass_matrix();
-        let m = m_rb + p.added_mass;
-        if m.cholesky().is_none() {
-            return Err(Error::NotPositiveDefinite { name: "M_RB + M_A" });
-        }
-        let m_inv = m
-            .try_inverse()
-            .ok_or(Error::NotPositiveDefinite { name: "M_RB + M_A" })?;
+        let inertia = Inertia::positive_definite(m_rb, p.added_mass)?;
         let mut d = linear_damping_from_time_constants(
             &p.time_constants,
             &p.damping_ratios,
@@ -320,9 +312,7 @@ impl<T: Real> Osv<T> {
             wetted_surface,
             gm: Vector2::new(gm_t, gm_l),
             body,
-            m_rb,
-            m,
-            m_inv,
+            inertia,
             d,
             g,
             k_thr,
@@ -450,7 +440,7 @@ impl<T: Real> Osv<T> {
             &self.env,
         )?;
         // C_RB(ν_r) ν_r equals C_RB(ω) ν_r of MSS's linear-velocity-independent form.
-        let c_rb = coriolis::force(&self.m_rb, &nu_r);
+        let c_rb = coriolis::force(&self.inertia.m_rb, &nu_r);
         let c_a = coriolis::force(&p.added_mass, &nu_r);
         Ok(Forces {
             coriolis: c_rb + c_a,

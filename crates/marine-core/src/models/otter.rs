@@ -80,8 +80,8 @@ use crate::error::{Error, Result, check_finite};
 use crate::hydrodynamics::{CrossFlowDragModel, added_mass_surge, cross_flow_drag, hoerner};
 use crate::math::{h_matrix, skew};
 use crate::model::{
-    Body, Forces, InputSpec, Quantity, Role, Vessel, VesselSignature, relative_velocity_terms,
-    vessel_accessors, vessel_cast, vessel_forms,
+    Body, Forces, Inertia, InputSpec, Quantity, Role, Vessel, VesselSignature,
+    relative_velocity_terms, vessel_accessors, vessel_cast, vessel_forms,
 };
 use crate::real::{Real, cst, to_f64};
 use crate::restoring::restoring_matrix;
@@ -144,10 +144,7 @@ pub struct Otter<T: Real = f64> {
     /// The pontoons' constant 2-D cross-flow coefficient `Hoerner(B_pont, T)` (MSS `Hoerner`),
     /// computed once.
     cd_cross_flow: T,
-    m_rb: Matrix6<T>,
-    m_a: Matrix6<T>,
-    m: Matrix6<T>,
-    m_inv: Matrix6<T>,
+    inertia: Inertia<T>,
     g_matrix: Matrix6<T>,
     /// Linear damping derivatives `[X_u, Y_v, Z_w, K_p, M_q, N_r]` (negative).
     damping: Vector6<T>,
@@ -220,10 +217,8 @@ impl<T: Real> Otter<T> {
             c(0.8) * inertia_cg[(1, 1)],
             c(1.7) * inertia_cg[(2, 2)],
         ));
-        let mm = m_rb + m_a;
-        let m_inv = mm
-            .try_inverse()
-            .ok_or(Error::NotPositiveDefinite { name: "M" })?;
+        let inertia = Inertia::new(m_rb, m_a)?;
+        let mm = inertia.m;
 
         // Hydrostatics of the two pontoons (Fossen 2021, §4.2).
         let aw_pont = cw_pont * length * b_pont;
@@ -295,10 +290,7 @@ impl<T: Real> Otter<T> {
             draft,
             pontoon_beam: b_pont,
             cd_cross_flow: hoerner(b_pont, draft)?,
-            m_rb,
-            m_a,
-            m: mm,
-            m_inv,
+            inertia,
             g_matrix,
             damping,
             propellers,
@@ -427,7 +419,7 @@ impl<T: Real> Otter<T> {
         let mom = -(self.inertia_cg * omega).cross(&omega);
         let mom_co = self.r_g.cross(&f) + mom;
         let c_rb = Vector6::new(f.x, f.y, f.z, mom_co.x, mom_co.y, mom_co.z);
-        let c_a = coriolis::force(&self.m_a, &nu_r);
+        let c_a = coriolis::force(&self.inertia.m_a, &nu_r);
 
         // D(ν_r) ν_r with the yaw term (1 + 10 |r_r|), minus the cross-flow drag.
         let d = &self.damping;

@@ -39,7 +39,7 @@
 //! speed through the water; astern (`u_r < 0`) the hull lift model sees an angle of attack near
 //! ±π, so it produces a lift force although the flow is along the hull axis.
 
-use nalgebra::{Matrix6, SVector, Vector3, Vector6};
+use nalgebra::{SVector, Vector3, Vector6};
 
 use crate::Environment;
 use crate::added_mass::coriolis_force_without_munk;
@@ -49,7 +49,7 @@ use crate::hydrodynamics::{
     spheroid_coriolis_force, spheroid_inertia, spheroid_mass, spheroid_rigid_body,
 };
 use crate::model::{
-    Body, Forces, InputSpec, Role, Vessel, VesselSignature, relative_velocity_terms,
+    Body, Forces, Inertia, InputSpec, Role, Vessel, VesselSignature, relative_velocity_terms,
     vessel_accessors, vessel_cast, vessel_forms,
 };
 use crate::real::{Real, cst};
@@ -117,12 +117,9 @@ pub struct Remus100<T: Real = f64> {
     i_g: Vector3<T>,
     /// Mass m (kg), weight W = m g (N); buoyancy B = W (remus100.m).
     weight: T,
-    /// `M_RB` (spheroid about CO) and `M_A` (Imlay 1961 spheroid, `A₄₄ = 0.3 I_x`), remus100.m.
-    m_rb: Matrix6<T>,
-    m_a: Matrix6<T>,
+    /// `M_RB` (spheroid about CO) and `M_A` (Imlay 1961 spheroid, `A₄₄ = 0.3 I_x`), remus100.m;
     /// `M = M_RB + M_A` and its inverse.
-    m: Matrix6<T>,
-    m_inv: Matrix6<T>,
+    inertia: Inertia<T>,
     /// Linear damping (MSS `Dmtrx` with `T₁ = T₂ = T₃ = 20 s`, `T₆ = 1 s`, `ζ₄ = 0.3`,
     /// `ζ₅ = 0.8`), before the surge term is faded with speed (remus100.m).
     d_diag: Vector6<T>,
@@ -173,10 +170,8 @@ impl<T: Real> Remus100<T> {
         let r_bb = Vector3::zeros();
         let (m_rb, _) = spheroid_rigid_body(a, b, &Vector3::zeros(), &r_bg, &env)?;
         let m_a = spheroid_added_mass(a, b, c(0.3), &env)?;
-        let m = m_rb + m_a;
-        let m_inv = m
-            .try_inverse()
-            .ok_or(Error::NotPositiveDefinite { name: "M" })?;
+        let inertia = Inertia::new(m_rb, m_a)?;
+        let m = inertia.m;
         let mass = spheroid_mass(a, b, &env)?;
         let weight = mass * env.gravity;
         let i_g = spheroid_inertia(mass, a, b);
@@ -207,10 +202,7 @@ impl<T: Real> Remus100<T> {
             mass,
             i_g,
             weight,
-            m_rb,
-            m_a,
-            m,
-            m_inv,
+            inertia,
             d_diag,
             d_prop: c(0.14),
             t_prop: c(0.1),
@@ -342,7 +334,7 @@ impl<T: Real> Remus100<T> {
         // as vectors: a = v_r + ω × r_g, b = m ω × a, C_RB ν_r = [b; r_g × b − (I_g ω) × ω].
         // C_A(ν_r) without Munk moments.
         let c_rb_nu = self.rigid_body_coriolis(&omega, &nu_r);
-        let c_a = coriolis_force_without_munk(&self.m_a, &nu_r);
+        let c_a = coriolis_force_without_munk(&self.inertia.m_a, &nu_r);
 
         // Linear damping, the surge term fading with the speed over ground (fixed MSS bug).
         let u_g = (nu[0] * nu[0] + nu[1] * nu[1]).sqrt();

@@ -83,7 +83,7 @@ use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 
 use crate::error::{Error, Result, check_finite};
 use crate::model::{
-    Body, Forces, InputSpec, Role, Vessel, VesselSignature, relative_velocity_terms,
+    Body, Forces, Inertia, InputSpec, Role, Vessel, VesselSignature, relative_velocity_terms,
     vessel_accessors, vessel_cast, vessel_forms,
 };
 use crate::real::{Real, cst, to_f64};
@@ -335,9 +335,7 @@ pub struct Remus100Prestero<T: Real = f64> {
     kappa: T,
     /// The fin angle limit `δ_max` (rad), [`MAX_FIN_ANGLE`].
     fin_limit: T,
-    m_rb: Matrix6<T>,
-    m: Matrix6<T>,
-    m_inv: Matrix6<T>,
+    inertia: Inertia<T>,
 }
 
 impl<T: Real> Remus100Prestero<T> {
@@ -383,13 +381,7 @@ impl<T: Real> Remus100Prestero<T> {
             z, z, k.m_wdot, z, k.m_qdot, z,
             z, k.n_vdot, z, z, z, k.n_rdot,
         );
-        let m = m_rb + m_a;
-        if m.cholesky().is_none() {
-            return Err(Error::NotPositiveDefinite { name: "M_RB + M_A" });
-        }
-        let m_inv = m
-            .try_inverse()
-            .ok_or(Error::NotPositiveDefinite { name: "M_RB + M_A" })?;
+        let inertia = Inertia::positive_definite(m_rb, m_a)?;
         Ok(Self {
             weight: mass * env.gravity,
             env,
@@ -400,9 +392,7 @@ impl<T: Real> Remus100Prestero<T> {
             r_b: Vector3::zeros(),
             kappa: c(PRESTERO_TORQUE / PRESTERO_THRUST),
             fin_limit: c(MAX_FIN_ANGLE),
-            m_rb,
-            m,
-            m_inv,
+            inertia,
         })
     }
 
@@ -500,7 +490,7 @@ impl<T: Real> Remus100Prestero<T> {
             k.n_uudr * u2 * dr,
         );
         Forces {
-            coriolis: coriolis::force(&self.m_rb, nu),
+            coriolis: coriolis::force(&self.inertia.m_rb, nu),
             damping: -hydro,
             restoring: restoring_rotation(self.weight, self.buoyancy, r, &self.r_g, &self.r_b),
             actuator,

@@ -67,7 +67,7 @@ use crate::Environment;
 use crate::error::{Error, Result, check_finite};
 use crate::math::h_matrix;
 use crate::model::{
-    Body, FORCE_INPUTS, Forces, Vessel, VesselSignature, vessel_accessors, vessel_cast,
+    Body, FORCE_INPUTS, Forces, Inertia, Vessel, VesselSignature, vessel_accessors, vessel_cast,
     vessel_forms,
 };
 use crate::real::{Real, cst, to_f64};
@@ -196,12 +196,9 @@ enum Formulas {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Semisub<T: Real = f64> {
     env: Environment<T>,
-    m_rb: Matrix6<T>,
-    m_a: Matrix6<T>,
-    m: Matrix6<T>,
+    inertia: Inertia<T>,
     d: Matrix6<T>,
     g: Matrix6<T>,
-    m_inv: Matrix6<T>,
     m_inv_d: Matrix6<T>,
     m_inv_g: Matrix6<T>,
     r_g: Vector3<T>,
@@ -470,7 +467,7 @@ impl<T: Real> Semisub<T> {
         ));
         let m_rb = transfer(&m_rb_cg, &r_g);
         let m_cg = transfer(&m_a, &(-r_g)) + m_rb_cg;
-        let mm = m_rb + m_a;
+        let inertia = Inertia::new(m_rb, m_a)?;
 
         // Damping at the CG.
         let beta = c(0.995);
@@ -485,20 +482,14 @@ impl<T: Real> Semisub<T> {
             m_cg[(5, 5)] / tc.z,
         ));
         let d = transfer(&d_cg, &r_g);
-        let m_inv = mm
-            .try_inverse()
-            .ok_or(Error::NotPositiveDefinite { name: "M" })?;
         let zeta = Vector3::new(v / c(2.0), v / c(2.0), v / c(2.0));
         Ok(Self {
             env,
-            m_rb,
-            m_a,
-            m: mm,
+            inertia,
             d,
             g,
-            m_inv,
-            m_inv_d: m_inv * d,
-            m_inv_g: m_inv * g,
+            m_inv_d: inertia.m_inv * d,
+            m_inv_g: inertia.m_inv * g,
             r_g,
             r_b: r_cb,
             gm: [gm_t, gm_l],
@@ -537,7 +528,8 @@ impl<T: Real> Semisub<T> {
         let mut out = [T::zero(); 3];
         for (k, i) in [2usize, 3, 4].into_iter().enumerate() {
             let z = self.zeta[k];
-            out[k] = T::two_pi() / ((self.g[(i, i)] / self.m[(i, i)]) * (T::one() - z * z)).sqrt();
+            out[k] = T::two_pi()
+                / ((self.g[(i, i)] / self.inertia.m[(i, i)]) * (T::one() - z * z)).sqrt();
         }
         out
     }
@@ -549,7 +541,7 @@ impl<T: Real> Semisub<T> {
     /// [`Error::NotPositiveDefinite`] if `M` has no Cholesky factor; [`Error::Infeasible`] if the
     /// modes cannot be told apart.
     pub fn coupled_natural_periods(&self) -> Result<[T; 3]> {
-        let ms = (self.m + self.m.transpose()) * cst::<T>(0.5);
+        let ms = (self.inertia.m + self.inertia.m.transpose()) * cst::<T>(0.5);
         let gs = (self.g + self.g.transpose()) * cst::<T>(0.5);
         let chol = ms
             .cholesky()
@@ -604,7 +596,7 @@ impl<T: Real> Semisub<T> {
     /// `M⁻¹D`, `M⁻¹G` of the constructor; `η` with the Euler angles of the pose.
     #[inline]
     fn linear_acceleration(&self, body: &Body<'_, T>, tau: &Vector6<T>) -> Vector6<T> {
-        body.nu_c_dot + self.m_inv * tau
+        body.nu_c_dot + self.inertia.m_inv * tau
             - self.m_inv_d * body.nu_r()
             - self.m_inv_g * body.eta_euler()
     }
@@ -632,7 +624,7 @@ impl<T: Real> Vessel<T> for Semisub<T> {
             damping: self.d * body.nu_r(),
             restoring: self.g * body.eta_euler(),
             actuator: Vector6::from_column_slice(u),
-            current_inertia: self.m * body.nu_c_dot,
+            current_inertia: self.inertia.m * body.nu_c_dot,
         };
         check_finite("forces", f.damping.iter().chain(f.restoring.iter()))?;
         Ok(f)
@@ -668,12 +660,9 @@ vessel_cast!(
         let m = |a: &Matrix6<T>| a.map(recast::<T, S>);
         Ok(Semisub {
             env: self.env.cast()?,
-            m_rb: m(&self.m_rb),
-            m_a: m(&self.m_a),
-            m: m(&self.m),
+            inertia: self.inertia.cast(),
             d: m(&self.d),
             g: m(&self.g),
-            m_inv: m(&self.m_inv),
             m_inv_d: m(&self.m_inv_d),
             m_inv_g: m(&self.m_inv_g),
             r_g: self.r_g.map(recast),

@@ -60,7 +60,7 @@
 //! [`lift_drag_force`]: crate::hydrodynamics::lift_drag_force
 //! [`cross_flow_drag`]: crate::hydrodynamics::cross_flow_drag()
 
-use nalgebra::{Matrix6, SVector, Vector3, Vector4, Vector6};
+use nalgebra::{SVector, Vector3, Vector4, Vector6};
 
 use crate::Environment;
 use crate::actuators::{Fin, FirstOrderLag, Propeller, PropellerCurve};
@@ -72,8 +72,8 @@ use crate::hydrodynamics::{
     spheroid_rigid_body,
 };
 use crate::model::{
-    Body, Forces, InputSpec, Quantity, Role, Vessel, VesselSignature, relative_velocity_terms,
-    vessel_accessors, vessel_cast, vessel_forms,
+    Body, Forces, Inertia, InputSpec, Quantity, Role, Vessel, VesselSignature,
+    relative_velocity_terms, vessel_accessors, vessel_cast, vessel_forms,
 };
 use crate::real::{Real, cst};
 use crate::restoring::restoring_rotation;
@@ -156,10 +156,7 @@ pub struct Torpedo<T: Real = f64> {
     mass: T,
     i_g: Vector3<T>,
     cd_cross_flow: T,
-    m_rb: Matrix6<T>,
-    m_a: Matrix6<T>,
-    m: Matrix6<T>,
-    m_inv: Matrix6<T>,
+    inertia: Inertia<T>,
     /// The linear damping diagonal before the `exp(−3 U_r)` fade of surge and sway.
     d_diag: Vector6<T>,
     fins: [Fin<T>; 4],
@@ -207,10 +204,8 @@ impl<T: Real> Torpedo<T> {
         let r_bb = Vector3::zeros();
         let (m_rb, _) = spheroid_rigid_body(a, b, &Vector3::zeros(), &r_bg, &env)?;
         let m_a = spheroid_added_mass(a, b, c(0.3), &env)?;
-        let m = m_rb + m_a;
-        let m_inv = m
-            .try_inverse()
-            .ok_or(Error::NotPositiveDefinite { name: "M" })?;
+        let inertia = Inertia::new(m_rb, m_a)?;
+        let m = inertia.m;
         let mass = spheroid_mass(a, b, &env)?;
         let weight = mass * env.gravity;
         let i_g = spheroid_inertia(mass, a, b);
@@ -252,10 +247,7 @@ impl<T: Real> Torpedo<T> {
             mass,
             i_g,
             cd_cross_flow,
-            m_rb,
-            m_a,
-            m,
-            m_inv,
+            inertia,
             d_diag,
             fins,
             fin_servo,
@@ -342,7 +334,7 @@ impl<T: Real> Torpedo<T> {
 
         // C_RB(ω) ν_r of the spheroid, as vectors (the matrix of `spheroid_rigid_body`).
         let c_rb_nu = spheroid_coriolis_force(self.mass, &self.i_g, &self.r_bg, &omega, &nu_r);
-        let c_a = coriolis_force_without_munk(&self.m_a, &nu_r);
+        let c_a = coriolis_force_without_munk(&self.inertia.m_a, &nu_r);
         let fade = (-cst::<T>(3.0) * u_r).exp();
         let mut d = self.d_diag;
         d[0] *= fade;
