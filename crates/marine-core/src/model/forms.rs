@@ -600,7 +600,7 @@ pub(crate) use vessel_forms;
 /// fields, documented once here, for the names listed (each may carry more doc lines before
 /// it): `environment` (`&self.env`), `mass_matrix` (`M = M_RB + M_A` of `self.inertia`),
 /// `rigid_body_mass_matrix` (its `M_RB`), `added_mass_matrix` (its `M_A`), `weight`
-/// (`self.weight`, `W = m g`), `damping_matrix` (`&self.d`) and `restoring_matrix`
+/// (`self.hull.weight`, `W = m g`), `damping_matrix` (`&self.d`) and `restoring_matrix`
 /// (`&self.g`). They return references where the [`Vessel`] methods of the same names return
 /// values, and take precedence over them in method calls.
 macro_rules! vessel_accessors {
@@ -636,10 +636,10 @@ macro_rules! vessel_accessors {
         }
     };
     (@getter $(#[$doc:meta])* weight) => {
-        /// The weight `W = m g` (N); the vehicle is neutrally buoyant, `B = W`.
+        /// The weight `W = m g` (N) of the hull; the vehicle is neutrally buoyant, `B = W`.
         $(#[$doc])*
         pub fn weight(&self) -> T {
-            self.weight
+            self.hull.weight
         }
     };
     (@getter $(#[$doc:meta])* damping_matrix) => {

@@ -27,7 +27,7 @@
 //! **Valid range.** The derivatives are for cruising ahead (Healey & Lienard: about 1–3 m/s).
 //! The propulsion ratio `η_p = 0.012 n/(u + 10⁻¹⁰)` is singular at `u = 0`: the model cannot
 //! start from rest in a current, and astern (`u < 0`) it is not meaningful. This is the model of
-//! the source; a state with `u + 10⁻¹⁰ = 0` is reported as [`Error::NonFinite`].
+//! the source; a state with `u + 10⁻¹⁰ = 0` is reported as [`Error::NonFinite`](crate::error::Error::NonFinite).
 //!
 //! ## Differences from MSS (deliberate)
 //! * **Heave Coriolis sign.** MSS adds `+m (v_r p − u_r q + x_G p r + y_G q r − z_G (p² + q²))`
@@ -58,7 +58,7 @@
 
 use nalgebra::{Matrix2x4, Matrix3, Matrix6, SVector, Vector3, Vector6};
 
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::model::{
     Body, Forces, Inertia, InputSpec, Quantity, Role, Vessel, VesselSignature,
     relative_velocity_terms, vessel_accessors, vessel_cast, vessel_forms,
@@ -255,7 +255,7 @@ impl<T: Real> NpsAuv<T> {
     /// and the prime-system scales once; the propeller limit 1500 rpm is converted to rad/s.
     ///
     /// # Errors
-    /// As [`Environment::validate`]; [`Error::NotPositiveDefinite`] if `M` cannot be inverted.
+    /// As [`Environment::validate`]; [`Error::NotPositiveDefinite`](crate::error::Error::NotPositiveDefinite) if `M` cannot be inverted.
     pub fn new(env: Environment<T>) -> Result<Self> {
         env.validate()?;
         let c = |x: f64| cst::<T>(x);
@@ -589,7 +589,7 @@ impl<T: Real> Vessel<T> for NpsAuv<T> {
         /// The model's own form.
         ///
         /// # Errors
-        /// [`Error::NonFinite`] (`"nu_dot"`) for a non-finite result, for example at
+        /// [`Error::NonFinite`](crate::error::Error::NonFinite) (`"nu_dot"`) for a non-finite result, for example at
         /// `u = −10⁻¹⁰` m/s, where the propulsion model is singular.
         |self, body, _u| self.terms(body)
     );
@@ -606,6 +606,7 @@ vessel_cast!(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::error::Error;
     use crate::integrators::FixedStep;
     use crate::model::Model;
     use crate::model::testing::{

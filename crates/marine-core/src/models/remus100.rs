@@ -43,7 +43,7 @@ use nalgebra::{SVector, Vector3, Vector6};
 
 use crate::Environment;
 use crate::added_mass::coriolis_force_without_munk;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::hydrodynamics::{
     CrossFlowDragModel, cross_flow_drag, lift_drag_force_from_velocity, spheroid_added_mass,
     spheroid_coriolis_force, spheroid_inertia, spheroid_mass, spheroid_rigid_body,
@@ -95,28 +95,8 @@ pub const INPUT_NAMES: [&str; 3] = ["delta_r", "delta_s", "n"];
 #[derive(Debug, Clone, PartialEq)]
 pub struct Remus100<T: Real = f64> {
     env: Environment<T>,
-    /// Hull length L = 1.6 m (remus100.m; Prestero 2001).
-    length: T,
-    /// Hull diameter D = 0.19 m (remus100.m; Prestero 2001).
-    diameter: T,
-    /// Spheroid semi-axes a = 1.0096 L/2, b = 1.0096 D/2 (m), scaled so that m = 31.9 kg
-    /// at ρ = 1025 kg/m³ (remus100.m).
-    a: T,
-    b: T,
-    /// Planform area S = 0.7 L D (m²) (remus100.m).
-    planform_area: T,
-    /// Parasitic drag coefficient `CD_0 = C_d π b² / S` with `C_d = 0.42` (remus100.m; Allen et
-    /// al. 2000).
-    cd0: T,
-    /// CG relative to the CO, `r_bg = [0, 0, 0.02]` m; the CB is at the CO (remus100.m).
-    r_bg: Vector3<T>,
-    r_bb: Vector3<T>,
-    /// Mass `m = 4/3 π ρ a b²` (kg) and the spheroid's inertia about the CG,
-    /// `I_g = diag(2/5 m b², 1/5 m (a² + b²), 1/5 m (a² + b²))` (kg·m²) (MSS `spheroid`).
-    mass: T,
-    i_g: Vector3<T>,
-    /// Mass m (kg), weight W = m g (N); buoyancy B = W (remus100.m).
-    weight: T,
+    /// The spheroid hull: geometry, CG and CB, mass, inertia and weight.
+    hull: SpheroidHull<T>,
     /// `M_RB` (spheroid about CO) and `M_A` (Imlay 1961 spheroid, `A₄₄ = 0.3 I_x`), remus100.m;
     /// `M = M_RB + M_A` and its inverse.
     inertia: Inertia<T>,
@@ -155,29 +135,16 @@ impl<T: Real> Remus100<T> {
     /// the mass matrices, their inverse, the damping and the geometry once.
     ///
     /// # Errors
-    /// As [`Environment::validate`]; [`Error::NotPositiveDefinite`] if `M` cannot be inverted
+    /// As [`Environment::validate`]; [`Error::NotPositiveDefinite`](crate::error::Error::NotPositiveDefinite) if `M` cannot be inverted
     /// (not for a valid environment).
     pub fn new(env: Environment<T>) -> Result<Self> {
         env.validate()?;
         let c = |x: f64| cst::<T>(x);
-        let length = c(1.6);
-        let diameter = c(0.19);
-        let a = c(1.0096) * length / c(2.0);
-        let b = c(1.0096) * diameter / c(2.0);
-        let planform_area = c(0.7) * length * diameter;
-        let cd0 = c(0.42) * T::pi() * b * b / planform_area;
-        let r_bg = Vector3::new(T::zero(), T::zero(), c(0.02));
-        let r_bb = Vector3::zeros();
-        let (m_rb, _) = spheroid_rigid_body(a, b, &Vector3::zeros(), &r_bg, &env)?;
-        let m_a = spheroid_added_mass(a, b, c(0.3), &env)?;
-        let inertia = Inertia::new(m_rb, m_a)?;
-        let m = inertia.m;
-        let mass = spheroid_mass(a, b, &env)?;
-        let weight = mass * env.gravity;
-        let i_g = spheroid_inertia(mass, a, b);
+        let (hull, inertia) = SpheroidHull::new(c(1.0096), &env)?;
+        let (m, a, weight) = (inertia.m, hull.a, hull.weight);
         // MSS Dmtrx for a submerged vehicle: T₃ = T₂, ω₄,₅ = √(W (z_g − z_b) / M₄₄,₅₅).
         let (t1, t2, t6, z4, z5) = (c(20.0), c(20.0), c(1.0), c(0.3), c(0.8));
-        let bg_z = r_bg.z - r_bb.z;
+        let bg_z = hull.r_bg.z - hull.r_bb.z;
         let w4 = (weight * bg_z / m[(3, 3)]).sqrt();
         let w5 = (weight * bg_z / m[(4, 4)]).sqrt();
         let d_diag = Vector6::new(
@@ -191,17 +158,7 @@ impl<T: Real> Remus100<T> {
         let s_fin = c(0.00665);
         Ok(Self {
             env,
-            length,
-            diameter,
-            a,
-            b,
-            planform_area,
-            cd0,
-            r_bg,
-            r_bb,
-            mass,
-            i_g,
-            weight,
+            hull,
             inertia,
             d_diag,
             d_prop: c(0.14),
@@ -311,9 +268,9 @@ impl<T: Real> Remus100<T> {
         );
 
         let tau_ld = lift_drag_force_from_velocity(
-            self.diameter,
-            self.planform_area,
-            self.cd0,
+            self.hull.diameter,
+            self.hull.planform_area,
+            self.hull.cd0,
             nu_r[0],
             nu_r[2],
             u_r,
@@ -321,9 +278,9 @@ impl<T: Real> Remus100<T> {
             &self.env,
         )?;
         let tau_cf = cross_flow_drag(
-            self.length,
-            self.diameter,
-            self.diameter,
+            self.hull.length,
+            self.hull.diameter,
+            self.hull.diameter,
             &nu_r,
             CrossFlowDragModel::Cylinder,
             &self.env,
@@ -343,11 +300,11 @@ impl<T: Real> Remus100<T> {
         let damping = d_lin.component_mul(&nu_r) - tau_ld - tau_cf;
 
         let restoring = restoring_rotation(
-            self.weight,
-            self.weight,
+            self.hull.weight,
+            self.hull.weight,
             &body.rotation,
-            &self.r_bg,
-            &self.r_bb,
+            &self.hull.r_bg,
+            &self.hull.r_bb,
         );
         Ok(Forces {
             coriolis: c_rb_nu + c_a,
@@ -361,7 +318,75 @@ impl<T: Real> Remus100<T> {
     /// `C_RB(ω) ν_r` (N, N·m) of the spheroid ([`spheroid_coriolis_force`]).
     #[inline]
     fn rigid_body_coriolis(&self, omega: &Vector3<T>, nu_r: &Vector6<T>) -> Vector6<T> {
-        spheroid_coriolis_force(self.mass, &self.i_g, &self.r_bg, omega, nu_r)
+        spheroid_coriolis_force(self.hull.mass, &self.hull.i_g, &self.hull.r_bg, omega, nu_r)
+    }
+}
+
+/// The REMUS 100 hull as MSS (`remus100.m`) and PythonVehicleSimulator (`torpedo.py`) model
+/// it, shared by [`Remus100`] and the [`Torpedo`](super::torpedo::Torpedo): a prolate spheroid,
+/// neutrally buoyant (`B = W`), with the CG below the CO = CB.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct SpheroidHull<T: Real> {
+    /// Hull length L = 1.6 m and diameter D = 0.19 m (remus100.m; Prestero 2001).
+    pub(crate) length: T,
+    pub(crate) diameter: T,
+    /// Spheroid semi-axes `a = s L/2`, `b = s D/2` (m), `s` the scale given to
+    /// [`SpheroidHull::new`].
+    pub(crate) a: T,
+    pub(crate) b: T,
+    /// Planform area S = 0.7 L D (m²) and parasitic drag coefficient `CD_0 = C_d π b² / S` with
+    /// `C_d = 0.42` (remus100.m; Allen et al. 2000).
+    pub(crate) planform_area: T,
+    pub(crate) cd0: T,
+    /// CG relative to the CO, `r_bg = [0, 0, 0.02]` m; the CB is at the CO (remus100.m).
+    pub(crate) r_bg: Vector3<T>,
+    pub(crate) r_bb: Vector3<T>,
+    /// Mass `m = 4/3 π ρ a b²` (kg) and the spheroid's inertia about the CG,
+    /// `I_g = diag(2/5 m b², 1/5 m (a² + b²), 1/5 m (a² + b²))` (kg·m²) (MSS `spheroid`).
+    pub(crate) mass: T,
+    pub(crate) i_g: Vector3<T>,
+    /// Weight `W = m g` (N); buoyancy `B = W` (remus100.m).
+    pub(crate) weight: T,
+}
+
+impl<T: Real> SpheroidHull<T> {
+    /// The hull with semi-axes scaled by `scale` (1.0096 in remus100.m, so that m = 31.9 kg at
+    /// ρ = 1025 kg/m³; 1 in torpedo.py) in `env`, and its inertia: `M_RB` of the spheroid about
+    /// the CO and `M_A` (Imlay 1961 spheroid, `A₄₄ = 0.3 I_x`), remus100.m.
+    ///
+    /// # Errors
+    /// As [`spheroid_rigid_body`], [`spheroid_added_mass`] and [`spheroid_mass`];
+    /// [`Error::NotPositiveDefinite`](crate::error::Error::NotPositiveDefinite) if `M` cannot be inverted (not for a valid environment).
+    pub(crate) fn new(scale: T, env: &Environment<T>) -> Result<(Self, Inertia<T>)> {
+        let c = |x: f64| cst::<T>(x);
+        let length = c(1.6);
+        let diameter = c(0.19);
+        let a = scale * length / c(2.0);
+        let b = scale * diameter / c(2.0);
+        let planform_area = c(0.7) * length * diameter;
+        let cd0 = c(0.42) * T::pi() * b * b / planform_area;
+        let r_bg = Vector3::new(T::zero(), T::zero(), c(0.02));
+        let r_bb = Vector3::zeros();
+        let (m_rb, _) = spheroid_rigid_body(a, b, &Vector3::zeros(), &r_bg, env)?;
+        let m_a = spheroid_added_mass(a, b, c(0.3), env)?;
+        let inertia = Inertia::new(m_rb, m_a)?;
+        let mass = spheroid_mass(a, b, env)?;
+        let weight = mass * env.gravity;
+        let i_g = spheroid_inertia(mass, a, b);
+        let hull = Self {
+            length,
+            diameter,
+            a,
+            b,
+            planform_area,
+            cd0,
+            r_bg,
+            r_bb,
+            mass,
+            i_g,
+            weight,
+        };
+        Ok((hull, inertia))
     }
 }
 
@@ -411,6 +436,7 @@ vessel_cast!(
 mod tests {
     use super::*;
     use crate::coriolis;
+    use crate::error::Error;
     use crate::integrators::FixedStep;
     use crate::kinematics::euler;
     use crate::model::Model;
@@ -472,7 +498,7 @@ mod tests {
         let energy = |x: &SVector<f64, 12>| {
             let nu: Vector6<f64> = x.fixed_rows::<6>(6).into_owned();
             let r = euler::rotation(&Vector3::new(x[3], x[4], x[5]));
-            let pe = m.weight() * m.r_bg.z * (1.0 - r[(2, 2)]);
+            let pe = m.weight() * m.hull.r_bg.z * (1.0 - r[(2, 2)]);
             (coriolis::kinetic_energy(m.mass_matrix(), &nu), pe)
         };
         let (ke0, _) = energy(&out[0]);
@@ -544,7 +570,8 @@ mod tests {
         let m = auv();
         let omega = Vector3::new(0.3, -0.2, 0.5);
         let nu_r = Vector6::new(1.2, -0.3, 0.2, 0.1, -0.4, 0.25);
-        let (_, c_rb) = spheroid_rigid_body(m.a, m.b, &omega, &m.r_bg, &m.env).unwrap();
+        let (_, c_rb) =
+            spheroid_rigid_body(m.hull.a, m.hull.b, &omega, &m.hull.r_bg, &m.env).unwrap();
         assert_relative_eq!(
             m.rigid_body_coriolis(&omega, &nu_r),
             c_rb * nu_r,

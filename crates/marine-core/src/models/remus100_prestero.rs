@@ -83,7 +83,7 @@ use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 
 use crate::error::{Error, Result, check_finite};
 use crate::model::{
-    Body, Forces, Inertia, InputSpec, Role, Vessel, VesselSignature, relative_velocity_terms,
+    Forces, Inertia, InputSpec, Role, Vessel, VesselSignature, relative_velocity_terms,
     vessel_accessors, vessel_cast, vessel_forms,
 };
 use crate::real::{Real, cst, to_f64};
@@ -546,7 +546,7 @@ pub const SIGNATURE: VesselSignature = VesselSignature {
 /// `actuator = τ_fins + τ_prop = [X_prop, Y_uuδr u_r² δ_r, Z_uuδs u_r² δ_s, κ X_prop,
 /// M_uuδs u_r² δ_s, N_uuδr u_r² δ_r]`; `current_inertia = M ν̇_c`. (The thesis has no current;
 /// in Fossen's form of its equations the current enters through `ν_r = ν − ν_c`, with the
-/// [`Body`]'s `ν_c = [Rᵀ v_cⁿ; 0₃]` and `ν̇_c = [−ω × v_c^b; 0₃]`.)
+/// [`Body`](crate::model::Body)'s `ν_c = [Rᵀ v_cⁿ; 0₃]` and `ν̇_c = [−ω × v_c^b; 0₃]`.)
 impl<T: Real> Vessel<T> for Remus100Prestero<T> {
     vessel_accessors!(SIGNATURE);
 
@@ -576,6 +576,7 @@ vessel_cast!(
 mod tests {
     use super::*;
     use crate::integrators::FixedStep;
+    use crate::model::Body;
     use crate::model::Model;
     use crate::model::testing::{
         VesselCase, check_input_signs, check_vessel_case, finite_f32_derivative,

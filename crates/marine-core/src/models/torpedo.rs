@@ -65,11 +65,10 @@ use nalgebra::{SVector, Vector3, Vector4, Vector6};
 use crate::Environment;
 use crate::actuators::{Fin, FirstOrderLag, Propeller, PropellerCurve};
 use crate::added_mass::coriolis_force_without_munk;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::hydrodynamics::{
     CrossFlowDragModel, cross_flow_drag, hoerner, lift_drag_force_from_velocity,
-    spheroid_added_mass, spheroid_coriolis_force, spheroid_inertia, spheroid_mass,
-    spheroid_rigid_body,
+    spheroid_coriolis_force,
 };
 use crate::model::{
     Body, Forces, Inertia, InputSpec, Quantity, Role, Vessel, VesselSignature,
@@ -78,6 +77,8 @@ use crate::model::{
 use crate::real::{Real, cst};
 use crate::restoring::restoring_rotation;
 use crate::thrusters::Thruster;
+
+use super::remus100::SpheroidHull;
 
 /// Names of the 17 Euler-angle states `[η; ν; δ₁…δ₄; n]`, in order.
 pub const STATE_NAMES_EULER: [&str; 17] = [
@@ -137,24 +138,11 @@ pub const INPUT_NAMES: [&str; 5] = [
 #[derive(Debug, Clone, PartialEq)]
 pub struct Torpedo<T: Real = f64> {
     env: Environment<T>,
-    /// Length L = 1.6 m, diameter D = 0.19 m (torpedo.py; remus100.m).
-    length: T,
-    diameter: T,
-    /// Spheroid semi-axes a = L/2, b = D/2 (m) (torpedo.py).
-    a: T,
-    b: T,
-    /// Planform area S = 0.7 L D (m²) and `C_D0 = 0.42 π b²/S` (torpedo.py; Allen et al. 2000).
-    planform_area: T,
-    cd0: T,
-    /// CG `[0, 0, 0.02]` m, CB at the CO (torpedo.py).
-    r_bg: Vector3<T>,
-    r_bb: Vector3<T>,
-    weight: T,
-    /// Mass `m = 4/3 π ρ a b²` (kg), the spheroid's inertia diagonal `I_g` about the CG (kg·m²)
-    /// and the hull's constant 2-D cross-flow coefficient `C_d = Hoerner(D, D)` (MSS
-    /// `spheroid`, `Hoerner`), computed once for the hot path.
-    mass: T,
-    i_g: Vector3<T>,
+    /// The REMUS 100 spheroid hull with `a = L/2`, `b = D/2` (torpedo.py): geometry, CG and CB,
+    /// mass, inertia and weight.
+    hull: SpheroidHull<T>,
+    /// The hull's constant 2-D cross-flow coefficient `C_d = Hoerner(D, D)` (MSS `Hoerner`),
+    /// computed once for the hot path.
     cd_cross_flow: T,
     inertia: Inertia<T>,
     /// The linear damping diagonal before the `exp(−3 U_r)` fade of surge and sway.
@@ -189,28 +177,15 @@ impl<T: Real> Torpedo<T> {
     /// [`Fin`] constructors reject zero or negative areas) and the default servos.
     ///
     /// # Errors
-    /// As [`Environment::validate`]; [`Error::NotPositiveDefinite`] if `M` cannot be inverted
+    /// As [`Environment::validate`]; [`Error::NotPositiveDefinite`](crate::error::Error::NotPositiveDefinite) if `M` cannot be inverted
     /// (not for a valid environment).
     pub fn with_fins(fins: [Fin<T>; 4], env: Environment<T>) -> Result<Self> {
         env.validate()?;
         let c = |x: f64| cst::<T>(x);
-        let length = c(1.6);
-        let diameter = c(0.19);
-        let a = length / c(2.0);
-        let b = diameter / c(2.0);
-        let planform_area = c(0.7) * length * diameter;
-        let cd0 = c(0.42) * T::pi() * b * b / planform_area;
-        let r_bg = Vector3::new(T::zero(), T::zero(), c(0.02));
-        let r_bb = Vector3::zeros();
-        let (m_rb, _) = spheroid_rigid_body(a, b, &Vector3::zeros(), &r_bg, &env)?;
-        let m_a = spheroid_added_mass(a, b, c(0.3), &env)?;
-        let inertia = Inertia::new(m_rb, m_a)?;
-        let m = inertia.m;
-        let mass = spheroid_mass(a, b, &env)?;
-        let weight = mass * env.gravity;
-        let i_g = spheroid_inertia(mass, a, b);
-        let cd_cross_flow = hoerner(diameter, diameter)?;
-        let bg_z = r_bg.z - r_bb.z;
+        let (hull, inertia) = SpheroidHull::new(T::one(), &env)?;
+        let (m, a, weight) = (inertia.m, hull.a, hull.weight);
+        let cd_cross_flow = hoerner(hull.diameter, hull.diameter)?;
+        let bg_z = hull.r_bg.z - hull.r_bb.z;
         let w_roll = (weight * bg_z / m[(3, 3)]).sqrt();
         let w_pitch = (weight * bg_z / m[(4, 4)]).sqrt();
         let (t_surge, t_sway, t_yaw) = (c(20.0), c(20.0), T::one());
@@ -235,17 +210,7 @@ impl<T: Real> Torpedo<T> {
         let shaft = FirstOrderLag::symmetric(c(0.1), c(1525.0) * c(2.0) * T::pi() / c(60.0))?;
         Ok(Self {
             env,
-            length,
-            diameter,
-            a,
-            b,
-            planform_area,
-            cd0,
-            r_bg,
-            r_bb,
-            weight,
-            mass,
-            i_g,
+            hull,
             cd_cross_flow,
             inertia,
             d_diag,
@@ -333,16 +298,22 @@ impl<T: Real> Torpedo<T> {
         let u_g = (nu[0] * nu[0] + nu[1] * nu[1] + nu[2] * nu[2]).sqrt();
 
         // C_RB(ω) ν_r of the spheroid, as vectors (the matrix of `spheroid_rigid_body`).
-        let c_rb_nu = spheroid_coriolis_force(self.mass, &self.i_g, &self.r_bg, &omega, &nu_r);
+        let c_rb_nu = spheroid_coriolis_force(
+            self.hull.mass,
+            &self.hull.i_g,
+            &self.hull.r_bg,
+            &omega,
+            &nu_r,
+        );
         let c_a = coriolis_force_without_munk(&self.inertia.m_a, &nu_r);
         let fade = (-cst::<T>(3.0) * u_r).exp();
         let mut d = self.d_diag;
         d[0] *= fade;
         d[1] *= fade;
         let tau_ld = lift_drag_force_from_velocity(
-            self.diameter,
-            self.planform_area,
-            self.cd0,
+            self.hull.diameter,
+            self.hull.planform_area,
+            self.hull.cd0,
             nu_r[0],
             nu_r[2],
             u_r,
@@ -350,9 +321,9 @@ impl<T: Real> Torpedo<T> {
             &self.env,
         )?;
         let tau_cf = cross_flow_drag(
-            self.length,
-            self.diameter,
-            self.diameter,
+            self.hull.length,
+            self.hull.diameter,
+            self.hull.diameter,
             &nu_r,
             // Hoerner(D, D), computed once in the constructor.
             CrossFlowDragModel::Constant(self.cd_cross_flow),
@@ -363,11 +334,11 @@ impl<T: Real> Torpedo<T> {
             coriolis: c_rb_nu + c_a,
             damping: d.component_mul(&nu_r) - tau_ld - tau_cf,
             restoring: restoring_rotation(
-                self.weight,
-                self.weight,
+                self.hull.weight,
+                self.hull.weight,
                 &body.rotation,
-                &self.r_bg,
-                &self.r_bb,
+                &self.hull.r_bg,
+                &self.hull.r_bb,
             ),
             actuator: self.actuator_force(&delta, act[4], &nu_r, u_g),
             current_inertia: Vector6::zeros(),
@@ -488,6 +459,7 @@ vessel_cast!(
 mod tests {
     use super::*;
     use crate::coriolis;
+    use crate::error::Error;
     use crate::integrators::FixedStep;
     use crate::kinematics::euler;
     use crate::model::Model;
