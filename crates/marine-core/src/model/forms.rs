@@ -604,21 +604,81 @@ macro_rules! vessel_forms {
 pub(crate) use vessel_forms;
 
 /// The five accessor methods of a [`Vessel`] impl for a model that stores its signature in a
-/// constant and `M`, `M⁻¹` and the environment in the fields `m`, `m_inv` and `env` (every 6-DOF
-/// library model): `signature`, `mass_matrix`, `inverse_mass_matrix`, `environment`,
+/// constant, its [`Inertia`](super::Inertia) in the field `inertia` and the environment in the
+/// field `env` (every 6-DOF library model): `signature`, `mass_matrix`, `inverse_mass_matrix`, `environment`,
 /// `set_current`.
+///
+/// `vessel_accessors!(inherent: name, …)` writes instead the inherent getters of the same
+/// fields, documented once here, for the names listed (each may carry more doc lines before
+/// it): `environment` (`&self.env`), `mass_matrix` (`M = M_RB + M_A` of `self.inertia`),
+/// `rigid_body_mass_matrix` (its `M_RB`), `added_mass_matrix` (its `M_A`), `weight`
+/// (`self.hull.weight`, `W = m g`), `damping_matrix` (`&self.d`) and `restoring_matrix`
+/// (`&self.g`). They return references where the [`Vessel`] methods of the same names return
+/// values, and take precedence over them in method calls.
 macro_rules! vessel_accessors {
+    (inherent: $($(#[$doc:meta])* $name:ident),+ $(,)?) => {
+        $($crate::model::vessel_accessors!(@getter $(#[$doc])* $name);)+
+    };
+    (@getter $(#[$doc:meta])* environment) => {
+        /// The environment (density, gravity, viscosity, depth, current) the model was built with.
+        $(#[$doc])*
+        pub fn environment(&self) -> &$crate::Environment<T> {
+            &self.env
+        }
+    };
+    (@getter $(#[$doc:meta])* mass_matrix) => {
+        /// The constant system inertia matrix `M = M_RB + M_A` about the CO (kg, kg·m, kg·m²).
+        $(#[$doc])*
+        pub fn mass_matrix(&self) -> &nalgebra::Matrix6<T> {
+            &self.inertia.m
+        }
+    };
+    (@getter $(#[$doc:meta])* rigid_body_mass_matrix) => {
+        /// The rigid-body mass matrix `M_RB` about the CO (kg, kg·m, kg·m²).
+        $(#[$doc])*
+        pub fn rigid_body_mass_matrix(&self) -> &nalgebra::Matrix6<T> {
+            &self.inertia.m_rb
+        }
+    };
+    (@getter $(#[$doc:meta])* added_mass_matrix) => {
+        /// The added-mass matrix `M_A = −[X_u̇ … ; … ; N_ṙ]` about the CO (kg, kg·m, kg·m²).
+        $(#[$doc])*
+        pub fn added_mass_matrix(&self) -> &nalgebra::Matrix6<T> {
+            &self.inertia.m_a
+        }
+    };
+    (@getter $(#[$doc:meta])* weight) => {
+        /// The weight `W = m g` (N) of the hull; the vehicle is neutrally buoyant, `B = W`.
+        $(#[$doc])*
+        pub fn weight(&self) -> T {
+            self.hull.weight
+        }
+    };
+    (@getter $(#[$doc:meta])* damping_matrix) => {
+        /// The linear damping matrix `D` about the CO (kg/s, kg·m/s, kg·m²/s).
+        $(#[$doc])*
+        pub fn damping_matrix(&self) -> &nalgebra::Matrix6<T> {
+            &self.d
+        }
+    };
+    (@getter $(#[$doc:meta])* restoring_matrix) => {
+        /// The linear restoring matrix `G` about the CO (N/m, N·m/rad).
+        $(#[$doc])*
+        pub fn restoring_matrix(&self) -> &nalgebra::Matrix6<T> {
+            &self.g
+        }
+    };
     ($sig:expr) => {
         fn signature(&self) -> $crate::model::VesselSignature {
             $sig
         }
 
         fn mass_matrix(&self) -> nalgebra::Matrix6<T> {
-            self.m
+            self.inertia.m
         }
 
         fn inverse_mass_matrix(&self) -> nalgebra::Matrix6<T> {
-            self.m_inv
+            self.inertia.m_inv
         }
 
         fn environment(&self) -> &$crate::Environment<T> {
@@ -632,3 +692,81 @@ macro_rules! vessel_accessors {
 }
 
 pub(crate) use vessel_accessors;
+
+/// [`Vessel::forces`] and [`Vessel::acceleration`] of a model whose source writes its equations
+/// in the relative velocity, `M ν̇_r + C + D + g = τ + w` with `ν̇_r = ν̇ − ν̇_c` (the REMUS 100,
+/// the NPS AUV II, the torpedo, the Otter): given `terms`, the force terms with
+/// `current_inertia = 0` (an expression in the names bound to the model, the [`Body`] and the
+/// input `u`, ending in a [`Forces`]), `forces` adds `current_inertia = M ν̇_c` and
+/// `acceleration`, `#[inline(always)]`, is `ν̇ = ν̇_c + M⁻¹ (τ + w − C − D − g)` (`M` and `M⁻¹`
+/// from the field `inertia`), equal to the default from `forces` to rounding without forming `M ν̇_c`. With
+/// `checked`, `forces` also reports a non-finite Coriolis, damping, actuator or current force.
+/// Doc lines before the closure are added to those of `acceleration`.
+macro_rules! relative_velocity_terms {
+    ($(#[$doc:meta])* |$this:ident, $body:ident, $u:ident| $terms:expr) => {
+        fn forces(
+            &$this,
+            $body: &$crate::model::Body<'_, T>,
+            $u: &[T],
+        ) -> $crate::error::Result<$crate::model::Forces<T>> {
+            let mut f = $terms;
+            f.current_inertia = $this.inertia.m * $body.nu_c_dot;
+            Ok(f)
+        }
+
+        $crate::model::relative_velocity_terms!(@acceleration $(#[$doc])* |$this, $body, $u| $terms);
+    };
+    (checked $(#[$doc:meta])* |$this:ident, $body:ident, $u:ident| $terms:expr) => {
+        fn forces(
+            &$this,
+            $body: &$crate::model::Body<'_, T>,
+            $u: &[T],
+        ) -> $crate::error::Result<$crate::model::Forces<T>> {
+            let mut f = $terms;
+            f.current_inertia = $this.inertia.m * $body.nu_c_dot;
+            for v in [&f.coriolis, &f.damping, &f.actuator, &f.current_inertia] {
+                $crate::error::check_finite("forces", v.iter())?;
+            }
+            Ok(f)
+        }
+
+        $crate::model::relative_velocity_terms!(@acceleration $(#[$doc])* |$this, $body, $u| $terms);
+    };
+    (@acceleration $(#[$doc:meta])* |$this:ident, $body:ident, $u:ident| $terms:expr) => {
+        /// `ν̇ = ν̇_c + M⁻¹ (τ + w − C − D − g)`, equal to the default from [`Vessel::forces`] to
+        /// rounding without forming `M ν̇_c`.
+        $(#[$doc])*
+        #[inline(always)]
+        fn acceleration(
+            &$this,
+            $body: &$crate::model::Body<'_, T>,
+            $u: &[T],
+            w: &nalgebra::Vector6<T>,
+        ) -> $crate::error::Result<nalgebra::Vector6<T>> {
+            let f = $terms;
+            let nu_dot = $body.nu_c_dot + $this.inertia.m_inv * f.net(w);
+            $crate::error::check_finite("nu_dot", nu_dot.iter())?;
+            Ok(nu_dot)
+        }
+    };
+}
+
+pub(crate) use relative_velocity_terms;
+
+/// The state names of the quaternion form of a vessel from those of its Euler form,
+/// `[x, y, z, eta, eps1, eps2, eps3, u, v, w, p, q, r, …]` from `[x, y, z, phi, theta, psi, u, …]`
+/// (the actuator states unchanged), for a model's published name constants (`NQ = NE + 1`,
+/// checked at compile time).
+pub(crate) const fn quaternion_state_names<const NE: usize, const NQ: usize>(
+    euler: &[&'static str; NE],
+) -> [&'static str; NQ] {
+    assert!(NQ == NE + 1 && NE >= 12);
+    let head = ["x", "y", "z", "eta", "eps1", "eps2", "eps3"];
+    let mut names = [""; NQ];
+    let mut i = 0;
+    while i < NQ {
+        names[i] = if i < 7 { head[i] } else { euler[i - 1] };
+        i += 1;
+    }
+    names
+}

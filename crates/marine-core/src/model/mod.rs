@@ -49,6 +49,7 @@ mod signature;
 pub(crate) mod testing;
 mod vessel;
 
+pub(crate) use cast::vessel_cast;
 pub use cast::{Cast, environment_in_current, recast, vessel_cast_in_current, vessel_current};
 #[cfg(all(feature = "alloc", feature = "linearize"))]
 #[cfg_attr(docsrs, doc(cfg(feature = "linearize")))]
@@ -63,14 +64,14 @@ pub use forms::{
     vessel_derivative_into,
 };
 pub(crate) use forms::{
-    pose_rate_into, vessel_accessors, vessel_derivative_sized, vessel_forms,
-    vessel_semi_implicit_euler_sized,
+    pose_rate_into, quaternion_state_names, relative_velocity_terms, vessel_accessors,
+    vessel_derivative_sized, vessel_forms, vessel_semi_implicit_euler_sized,
 };
 pub use planar::{horizontal_force, planar_position_rate};
 pub use signature::{
     EULER_STATES, FORCE_INPUTS, InputSpec, QUATERNION_STATES, Quantity, Role, Signature,
 };
-pub(crate) use vessel::current_in_body;
+pub(crate) use vessel::{Inertia, current_in_body};
 pub use vessel::{Body, Forces, TimeVaryingCurrent, Vessel, VesselSignature, replace_current};
 
 use nalgebra::{SVector, Vector6};

@@ -27,7 +27,7 @@
 //! **Valid range.** The derivatives are for cruising ahead (Healey & Lienard: about 1–3 m/s).
 //! The propulsion ratio `η_p = 0.012 n/(u + 10⁻¹⁰)` is singular at `u = 0`: the model cannot
 //! start from rest in a current, and astern (`u < 0`) it is not meaningful. This is the model of
-//! the source; a state with `u + 10⁻¹⁰ = 0` is reported as [`Error::NonFinite`].
+//! the source; a state with `u + 10⁻¹⁰ = 0` is reported as [`Error::NonFinite`](crate::error::Error::NonFinite).
 //!
 //! ## Differences from MSS (deliberate)
 //! * **Heave Coriolis sign.** MSS adds `+m (v_r p − u_r q + x_G p r + y_G q r − z_G (p² + q²))`
@@ -58,10 +58,10 @@
 
 use nalgebra::{Matrix2x4, Matrix3, Matrix6, SVector, Vector3, Vector6};
 
-use crate::error::{Error, Result, check_finite};
+use crate::error::Result;
 use crate::model::{
-    Body, Forces, InputSpec, Quantity, Role, Vessel, VesselSignature, vessel_accessors,
-    vessel_forms,
+    Body, Forces, Inertia, InputSpec, Quantity, Role, Vessel, VesselSignature,
+    relative_velocity_terms, vessel_accessors, vessel_cast, vessel_forms,
 };
 use crate::real::{Real, cst};
 use crate::restoring::restoring_rotation;
@@ -73,10 +73,8 @@ pub const STATE_NAMES_EULER: [&str; 17] = [
     "delta_bp", "delta_bs", "n",
 ];
 /// Names of the 18 quaternion states `[p; q; ν; δ]` (scalar-first quaternion at index 3).
-pub const STATE_NAMES_QUATERNION: [&str; 18] = [
-    "x", "y", "z", "eta", "eps1", "eps2", "eps3", "u", "v", "w", "p", "q", "r", "delta_r",
-    "delta_s", "delta_bp", "delta_bs", "n",
-];
+pub const STATE_NAMES_QUATERNION: [&str; 18] =
+    crate::model::quaternion_state_names::<17, 18>(&STATE_NAMES_EULER);
 /// Names of the five inputs: commanded rudder, stern-plane, port and starboard bow-plane angles
 /// (rad) and propeller speed (rad/s).
 pub const INPUT_NAMES: [&str; 5] = ["delta_r_c", "delta_s_c", "delta_bp_c", "delta_bs_c", "n_c"];
@@ -239,10 +237,7 @@ pub struct NpsAuv<T: Real = f64> {
     r5: T,
     /// `M_RB` with `I_x = 2038`, `I_y = I_z = 13 587`, `I_xy = I_yz = I_xz = −13.58` kg·m²
     /// (npsauv.m), `M_A = ½ρL³ T⁻¹ (−[derivatives]) T⁻¹`, `M`, `M⁻¹`.
-    m_rb: Matrix6<T>,
-    m_a: Matrix6<T>,
-    m: Matrix6<T>,
-    m_inv: Matrix6<T>,
+    inertia: Inertia<T>,
     /// Cross-flow drag: `C_dy = 0.5`, `C_dz = 0.6`, mean height and width 0.53 m (npsauv.m).
     cd_y: T,
     cd_z: T,
@@ -260,7 +255,7 @@ impl<T: Real> NpsAuv<T> {
     /// and the prime-system scales once; the propeller limit 1500 rpm is converted to rad/s.
     ///
     /// # Errors
-    /// As [`Environment::validate`]; [`Error::NotPositiveDefinite`] if `M` cannot be inverted.
+    /// As [`Environment::validate`]; [`Error::NotPositiveDefinite`](crate::error::Error::NotPositiveDefinite) if `M` cannot be inverted.
     pub fn new(env: Environment<T>) -> Result<Self> {
         env.validate()?;
         let c = |x: f64| cst::<T>(x);
@@ -279,8 +274,8 @@ impl<T: Real> NpsAuv<T> {
         );
         let (ix, iy, iz) = (c(2038.0), c(13587.0), c(13587.0));
         let (ixy, iyz, ixz) = (c(-13.58), c(-13.58), c(-13.58));
-        let inertia = Matrix3::new(ix, -ixy, -ixz, -ixy, iy, -iyz, -ixz, -iyz, iz);
-        let m_rb = crate::rigid_body::mass_matrix(mass, &r_bg, &inertia);
+        let i_o = Matrix3::new(ix, -ixy, -ixz, -ixy, iy, -iyz, -ixz, -iyz, iz);
+        let m_rb = crate::rigid_body::mass_matrix(mass, &r_bg, &i_o);
         let z = T::zero();
         #[rustfmt::skip]
         let derivs = Matrix6::new(
@@ -300,10 +295,7 @@ impl<T: Real> NpsAuv<T> {
             length,
         ));
         let m_a = t_inv * (-derivs) * t_inv * r3;
-        let m = m_rb + m_a;
-        let m_inv = m
-            .try_inverse()
-            .ok_or(Error::NotPositiveDefinite { name: "M" })?;
+        let inertia = Inertia::new(m_rb, m_a)?;
         let fin = c(20.0) * T::pi() / c(180.0);
         let n_max = c(1500.0) * T::two_pi() / c(60.0);
         Ok(Self {
@@ -317,10 +309,7 @@ impl<T: Real> NpsAuv<T> {
             r3,
             r4,
             r5,
-            m_rb,
-            m_a,
-            m,
-            m_inv,
+            inertia,
             cd_y: c(0.5),
             cd_z: c(0.6),
             height: c(0.53),
@@ -331,26 +320,14 @@ impl<T: Real> NpsAuv<T> {
         })
     }
 
-    /// The environment the model was built with.
-    pub fn environment(&self) -> &Environment<T> {
-        &self.env
-    }
-
-    /// The constant mass matrix `M = M_RB + M_A` about the CO (kg, kg·m, kg·m²); MSS:
-    /// `[~,~,M] = npsauv()`.
-    pub fn mass_matrix(&self) -> &Matrix6<T> {
-        &self.m
-    }
-
-    /// The rigid-body mass matrix `M_RB` about the CO.
-    pub fn rigid_body_mass_matrix(&self) -> &Matrix6<T> {
-        &self.m_rb
-    }
-
-    /// The added-mass matrix `M_A = ½ρL³ T⁻¹ (−[X_u̇ …; …; N_ṙ]) T⁻¹`, `T⁻¹ = diag(1,1,1,L,L,L)`.
-    pub fn added_mass_matrix(&self) -> &Matrix6<T> {
-        &self.m_a
-    }
+    vessel_accessors!(inherent:
+        environment,
+        /// MSS: `[~,~,M] = npsauv()`.
+        mass_matrix,
+        rigid_body_mass_matrix,
+        /// Here `M_A = ½ρL³ T⁻¹ (−[X_u̇ …; …; N_ṙ]) T⁻¹`, `T⁻¹ = diag(1,1,1,L,L,L)`.
+        added_mass_matrix,
+    );
 
     /// The weight `W = B = 53 400 N` and the mass `m = W/g` (kg).
     pub fn weight_and_mass(&self) -> (T, T) {
@@ -495,7 +472,7 @@ impl<T: Real> NpsAuv<T> {
 
         let tau_cf = self.cross_flow(vr, wr, q, rr);
         Forces {
-            coriolis: coriolis::force(&self.m_rb, &nu_r),
+            coriolis: coriolis::force(&self.inertia.m_rb, &nu_r),
             damping: -(tau_hydro + tau_cf),
             restoring: restoring_rotation(
                 self.weight,
@@ -601,15 +578,6 @@ pub const SIGNATURE: VesselSignature = VesselSignature {
 impl<T: Real> Vessel<T> for NpsAuv<T> {
     vessel_accessors!(SIGNATURE);
 
-    fn forces(&self, body: &Body<'_, T>, _u: &[T]) -> Result<Forces<T>> {
-        let mut f = self.terms(body);
-        f.current_inertia = self.m * body.nu_c_dot;
-        for v in [&f.coriolis, &f.damping, &f.actuator, &f.current_inertia] {
-            check_finite("forces", v.iter())?;
-        }
-        Ok(f)
-    }
-
     fn actuator_rates(&self, body: &Body<'_, T>, u: &[T], rates: &mut [T]) -> Result<()> {
         let delta = SVector::<T, 5>::from_column_slice(&body.actuators[..5]);
         let command = SVector::<T, 5>::from_column_slice(&u[..5]);
@@ -617,52 +585,36 @@ impl<T: Real> Vessel<T> for NpsAuv<T> {
         Ok(())
     }
 
-    /// `ν̇ = ν̇_c + M⁻¹ (τ + w − C − D − g)`, equal to the default from [`Vessel::forces`] to
-    /// rounding without forming `M ν̇_c` (the model's own form).
-    ///
-    /// # Errors
-    /// [`Error::NonFinite`] (`"nu_dot"`) for a non-finite result, for example at
-    /// `u = −10⁻¹⁰` m/s, where the propulsion model is singular.
-    #[inline(always)]
-    fn acceleration(&self, body: &Body<'_, T>, _u: &[T], w: &Vector6<T>) -> Result<Vector6<T>> {
-        let f = self.terms(body);
-        let nu_dot = body.nu_c_dot + self.m_inv * f.net(w);
-        check_finite("nu_dot", nu_dot.iter())?;
-        Ok(nu_dot)
-    }
+    relative_velocity_terms!(checked
+        /// The model's own form.
+        ///
+        /// # Errors
+        /// [`Error::NonFinite`](crate::error::Error::NonFinite) (`"nu_dot"`) for a non-finite result, for example at
+        /// `u = −10⁻¹⁰` m/s, where the propulsion model is singular.
+        |self, body, _u| self.terms(body)
+    );
 }
 
 vessel_forms!(NpsAuv, SIGNATURE, inputs = 5, euler = 17, quaternion = 18);
 
-/// The NPS AUV II on another scalar: [`NpsAuv::new`] in the cast environment (the model has no other parameters).
-impl<T: Real> crate::model::Cast for NpsAuv<T> {
-    type On<S: Real> = NpsAuv<S>;
-
-    fn cast<S: Real>(&self) -> Result<NpsAuv<S>> {
-        NpsAuv::new(crate::model::Cast::cast(self.environment())?)
-    }
-
-    fn current(&self) -> Option<crate::environment::Current<f64>> {
-        crate::model::vessel_current(self)
-    }
-
-    fn cast_in_current<S: Real>(
-        &self,
-        current: crate::environment::Current<S>,
-    ) -> Result<NpsAuv<S>> {
-        crate::model::vessel_cast_in_current(self, current)
-    }
-}
+vessel_cast!(
+    /// The NPS AUV II on another scalar: [`NpsAuv::new`] in the cast environment (the model has no other parameters).
+    NpsAuv,
+    |self| { NpsAuv::new(crate::model::Cast::cast(self.environment())?) }
+);
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::error::Error;
     use crate::integrators::FixedStep;
-    use crate::kinematics::quaternion;
     use crate::model::Model;
+    use crate::model::testing::{
+        VesselCase, check_input_signs, check_vessel_case, finite_f32_derivative,
+        to_quaternion_state,
+    };
     use crate::simulation::simulate;
     use approx::assert_relative_eq;
-    use nalgebra::UnitQuaternion;
 
     const RPM: f64 = 2.0 * core::f64::consts::PI / 60.0;
 
@@ -692,88 +644,22 @@ mod tests {
         ])
     }
 
-    fn to_quaternion(x: &SVector<f64, 17>) -> SVector<f64, 18> {
-        let q = quaternion::to_array(&UnitQuaternion::from_euler_angles(x[3], x[4], x[5]));
-        let mut xq = SVector::<f64, 18>::zeros();
-        xq.fixed_rows_mut::<3>(0).copy_from(&x.fixed_rows::<3>(0));
-        xq.fixed_rows_mut::<4>(3).copy_from(&q);
-        xq.fixed_rows_mut::<11>(7).copy_from(&x.fixed_rows::<11>(6));
-        xq
-    }
-
     fn cmd(v: [f64; 5]) -> SVector<f64, 5> {
         SVector::<f64, 5>::from_column_slice(&v)
     }
 
     #[test]
-    fn euler_and_quaternion_agree() {
-        let env = Environment {
-            current: crate::Current {
-                speed: 0.4,
-                direction: 1.0,
-                vertical: 0.05,
-            },
-            ..Default::default()
-        };
-        let m = NpsAuv::new(env).unwrap();
-        let x = state();
-        let xq = to_quaternion(&x);
-        let u = cmd([0.1, -0.05, 0.02, 0.03, 800.0 * RPM]);
-        let fe = Model::<f64, 17, 5>::derivative(&m, 0.0, &x, &u).unwrap();
-        let fq = Model::<f64, 18, 5>::derivative(&m, 0.0, &xq, &u).unwrap();
-        for i in 0..11 {
-            assert_relative_eq!(fe[6 + i], fq[7 + i], epsilon = 1e-12, max_relative = 1e-12);
-        }
-        for i in 0..3 {
-            assert_relative_eq!(fe[i], fq[i], epsilon = 1e-12);
-        }
-    }
-
-    #[test]
-    fn terms_satisfy_the_equations_of_motion_with_a_current() {
+    fn shared_vessel_checks_with_a_current() {
         let mut m = auv();
-        let current = crate::Current {
-            speed: 0.5,
-            direction: 2.0,
-            vertical: 0.05,
-        };
         let fin = 20f64.to_radians();
-        crate::model::testing::check_vessel::<_, 17, 18, 5>(
-            &mut m,
-            current,
-            2.0,
-            50,
-            |r| {
-                SVector::<f64, 5>::from_fn(|i, _| {
-                    if i < 4 {
-                        r.uniform(-1.2 * fin, 1.2 * fin)
-                    } else {
-                        r.uniform(300.0, 1600.0) * RPM
-                    }
-                })
-            },
-            |r, a| {
-                for (i, v) in a.iter_mut().enumerate() {
-                    *v = if i < 4 {
-                        r.uniform(-fin, fin)
-                    } else {
-                        r.uniform(300.0, 1500.0) * RPM
-                    };
-                }
-            },
-        );
-        // The views and the direct impls are one model.
-        let x = state();
+        let (f, n) = (1.2 * fin, RPM);
+        let inputs = [(-f, f), (-f, f), (-f, f), (-f, f), (300.0 * n, 1600.0 * n)];
+        let actuators = vec![(-fin, fin); 4];
         let u = cmd([0.1, -0.05, 0.02, 0.03, 800.0 * RPM]);
-        assert_eq!(
-            m.euler().derivative(0.0, &x, &u).unwrap(),
-            Model::<f64, 17, 5>::derivative(&m, 0.0, &x, &u).unwrap()
-        );
-        let xq = to_quaternion(&x);
-        assert_eq!(
-            m.quaternion().derivative(0.0, &xq, &u).unwrap(),
-            Model::<f64, 18, 5>::derivative(&m, 0.0, &xq, &u).unwrap()
-        );
+        let case = VesselCase::new(2.0, state(), u, inputs)
+            .actuators([actuators, vec![(300.0 * n, 1500.0 * n)]].concat())
+            .names(&STATE_NAMES_EULER, &STATE_NAMES_QUATERNION, &INPUT_NAMES);
+        check_vessel_case::<_, 17, 18, 5>(&mut m, &case);
     }
 
     #[test]
@@ -782,17 +668,6 @@ mod tests {
         let m = auv();
         let sig = m.euler().signature();
         assert_eq!(sig.n_x(), 17);
-        let names: Vec<&str> = sig.states().map(|q| q.name).collect();
-        assert_eq!(names, STATE_NAMES_EULER);
-        let names: Vec<&str> = m
-            .quaternion()
-            .signature()
-            .states()
-            .map(|q| q.name)
-            .collect();
-        assert_eq!(names, STATE_NAMES_QUATERNION);
-        let inputs: Vec<&str> = sig.inputs.iter().map(|s| s.quantity.name).collect();
-        assert_eq!(inputs, INPUT_NAMES);
         assert_eq!(sig.state_index(Role::Shaft), Some(16));
         assert_eq!(sig.input_index(Role::BowPlane), Some(2));
         for (s, lim) in sig.inputs.iter().zip(m.actuator_limits().iter()) {
@@ -805,29 +680,9 @@ mod tests {
         let mut x0 = SVector::<f64, 17>::zeros();
         x0[6] = 2.0;
         x0[16] = 800.0 * RPM;
-        let rates = |i: usize, v: f64| {
-            let mut x = x0;
-            x[12 + i] = v;
-            let mut u = cmd([0.0, 0.0, 0.0, 0.0, 800.0 * RPM]);
-            u[i] = v;
-            Model::<f64, 17, 5>::derivative(&m, 0.0, &x, &u).unwrap()
-        };
-        let base = rates(4, 800.0 * RPM);
-        for (i, spec) in sig.inputs.iter().enumerate() {
-            let step = if i < 4 { 0.1 } else { 1000.0 * RPM };
-            let f = rates(i, step);
-            let effect = match spec.quantity.role {
-                Role::Rudder => f[11] - base[11],
-                Role::SternPlane | Role::BowPlane => f[10] - base[10],
-                Role::Shaft => f[6] - base[6],
-                _ => unreachable!(),
-            };
-            assert!(
-                effect * f64::from(spec.sign) > 0.0,
-                "input {i}: effect {effect}, sign {}",
-                spec.sign
-            );
-        }
+        let u0 = cmd([0.0, 0.0, 0.0, 0.0, 800.0 * RPM]);
+        let steps = [(0, 0.1), (1, 0.1), (2, 0.1), (3, 0.1), (4, 1000.0 * RPM)];
+        check_input_signs(&m.euler(), &x0, &u0, &steps);
     }
 
     /// The rigid-body terms on the right-hand side as npsauv.m writes them, with MSS's signs
@@ -857,7 +712,7 @@ mod tests {
     fn rigid_body_coriolis_is_newton_euler_and_does_no_work() {
         let m = auv();
         let nu = Vector6::new(1.2, 0.3, -0.4, 0.2, -0.3, 0.25);
-        let ours = -coriolis::force(&m.m_rb, &nu);
+        let ours = -coriolis::force(&m.inertia.m_rb, &nu);
         assert_relative_eq!(nu.dot(&ours), 0.0, epsilon = 1e-9);
         let fixed = mss_rigid_body(&m, &nu, true);
         assert_relative_eq!(ours, fixed, epsilon = 1e-9, max_relative = 1e-12);
@@ -946,7 +801,10 @@ mod tests {
         assert_eq!(b[(0, 0)], 0.0);
         assert!(b[(1, 0)] < 0.0);
         assert_relative_eq!(m.speed(&state()), (4.0f64 + 0.01 + 0.0025).sqrt());
-        assert_relative_eq!(m.speed(&to_quaternion(&state())), m.speed(&state()));
+        assert_relative_eq!(
+            m.speed(&to_quaternion_state::<17, 18>(&state())),
+            m.speed(&state())
+        );
     }
 
     #[test]
@@ -965,7 +823,7 @@ mod tests {
         let mut x = state();
         x[15] = f64::NAN;
         assert!(Model::<f64, 17, 5>::derivative(&m, 0.0, &x, &u).is_err());
-        let mut xq = to_quaternion(&state());
+        let mut xq = to_quaternion_state::<17, 18>(&state());
         xq[3] *= 2.0;
         assert!(Model::<f64, 18, 5>::derivative(&m, 0.0, &xq, &u).is_err());
         let bad = Environment {
@@ -978,10 +836,7 @@ mod tests {
     #[test]
     fn runs_in_f32() {
         let m = NpsAuv::<f32>::new(Environment::default()).unwrap();
-        let mut x = SVector::<f32, 17>::zeros();
-        x[6] = 1.5;
-        x[16] = 50.0;
-        let f = Model::<f32, 17, 5>::derivative(&m, 0.0, &x, &SVector::repeat(0.05)).unwrap();
-        assert!(f.iter().all(|v| v.is_finite()));
+        let actuators = [0.0, 0.0, 0.0, 0.0, 50.0];
+        finite_f32_derivative::<_, 17, 5>(&m, 1.5, &actuators, &SVector::repeat(0.05));
     }
 }

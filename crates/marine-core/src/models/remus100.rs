@@ -39,17 +39,18 @@
 //! speed through the water; astern (`u_r < 0`) the hull lift model sees an angle of attack near
 //! ±π, so it produces a lift force although the flow is along the hull axis.
 
-use nalgebra::{Matrix6, SVector, Vector3, Vector6};
+use nalgebra::{SVector, Vector3, Vector6};
 
 use crate::Environment;
 use crate::added_mass::coriolis_force_without_munk;
-use crate::error::{Error, Result, check_finite};
+use crate::error::Result;
 use crate::hydrodynamics::{
     CrossFlowDragModel, cross_flow_drag, lift_drag_force_from_velocity, spheroid_added_mass,
     spheroid_coriolis_force, spheroid_inertia, spheroid_mass, spheroid_rigid_body,
 };
 use crate::model::{
-    Body, Forces, InputSpec, Role, Vessel, VesselSignature, vessel_accessors, vessel_forms,
+    Body, Forces, Inertia, InputSpec, Role, Vessel, VesselSignature, relative_velocity_terms,
+    vessel_accessors, vessel_cast, vessel_forms,
 };
 use crate::real::{Real, cst};
 use crate::restoring::restoring_rotation;
@@ -59,9 +60,8 @@ pub const STATE_NAMES_EULER: [&str; 12] = [
     "x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r",
 ];
 /// Names of the 13 quaternion states `[p; q; ν]` (scalar-first quaternion at index 3), in order.
-pub const STATE_NAMES_QUATERNION: [&str; 13] = [
-    "x", "y", "z", "eta", "eps1", "eps2", "eps3", "u", "v", "w", "p", "q", "r",
-];
+pub const STATE_NAMES_QUATERNION: [&str; 13] =
+    crate::model::quaternion_state_names::<12, 13>(&STATE_NAMES_EULER);
 /// Names of the three inputs: rudder angle (rad), stern-plane angle (rad), propeller speed (rad/s).
 pub const INPUT_NAMES: [&str; 3] = ["delta_r", "delta_s", "n"];
 
@@ -95,34 +95,11 @@ pub const INPUT_NAMES: [&str; 3] = ["delta_r", "delta_s", "n"];
 #[derive(Debug, Clone, PartialEq)]
 pub struct Remus100<T: Real = f64> {
     env: Environment<T>,
-    /// Hull length L = 1.6 m (remus100.m; Prestero 2001).
-    length: T,
-    /// Hull diameter D = 0.19 m (remus100.m; Prestero 2001).
-    diameter: T,
-    /// Spheroid semi-axes a = 1.0096 L/2, b = 1.0096 D/2 (m), scaled so that m = 31.9 kg
-    /// at ρ = 1025 kg/m³ (remus100.m).
-    a: T,
-    b: T,
-    /// Planform area S = 0.7 L D (m²) (remus100.m).
-    planform_area: T,
-    /// Parasitic drag coefficient `CD_0 = C_d π b² / S` with `C_d = 0.42` (remus100.m; Allen et
-    /// al. 2000).
-    cd0: T,
-    /// CG relative to the CO, `r_bg = [0, 0, 0.02]` m; the CB is at the CO (remus100.m).
-    r_bg: Vector3<T>,
-    r_bb: Vector3<T>,
-    /// Mass `m = 4/3 π ρ a b²` (kg) and the spheroid's inertia about the CG,
-    /// `I_g = diag(2/5 m b², 1/5 m (a² + b²), 1/5 m (a² + b²))` (kg·m²) (MSS `spheroid`).
-    mass: T,
-    i_g: Vector3<T>,
-    /// Mass m (kg), weight W = m g (N); buoyancy B = W (remus100.m).
-    weight: T,
-    /// `M_RB` (spheroid about CO) and `M_A` (Imlay 1961 spheroid, `A₄₄ = 0.3 I_x`), remus100.m.
-    m_rb: Matrix6<T>,
-    m_a: Matrix6<T>,
+    /// The spheroid hull: geometry, CG and CB, mass, inertia and weight.
+    hull: SpheroidHull<T>,
+    /// `M_RB` (spheroid about CO) and `M_A` (Imlay 1961 spheroid, `A₄₄ = 0.3 I_x`), remus100.m;
     /// `M = M_RB + M_A` and its inverse.
-    m: Matrix6<T>,
-    m_inv: Matrix6<T>,
+    inertia: Inertia<T>,
     /// Linear damping (MSS `Dmtrx` with `T₁ = T₂ = T₃ = 20 s`, `T₆ = 1 s`, `ζ₄ = 0.3`,
     /// `ζ₅ = 0.8`), before the surge term is faded with speed (remus100.m).
     d_diag: Vector6<T>,
@@ -158,31 +135,16 @@ impl<T: Real> Remus100<T> {
     /// the mass matrices, their inverse, the damping and the geometry once.
     ///
     /// # Errors
-    /// As [`Environment::validate`]; [`Error::NotPositiveDefinite`] if `M` cannot be inverted
+    /// As [`Environment::validate`]; [`Error::NotPositiveDefinite`](crate::error::Error::NotPositiveDefinite) if `M` cannot be inverted
     /// (not for a valid environment).
     pub fn new(env: Environment<T>) -> Result<Self> {
         env.validate()?;
         let c = |x: f64| cst::<T>(x);
-        let length = c(1.6);
-        let diameter = c(0.19);
-        let a = c(1.0096) * length / c(2.0);
-        let b = c(1.0096) * diameter / c(2.0);
-        let planform_area = c(0.7) * length * diameter;
-        let cd0 = c(0.42) * T::pi() * b * b / planform_area;
-        let r_bg = Vector3::new(T::zero(), T::zero(), c(0.02));
-        let r_bb = Vector3::zeros();
-        let (m_rb, _) = spheroid_rigid_body(a, b, &Vector3::zeros(), &r_bg, &env)?;
-        let m_a = spheroid_added_mass(a, b, c(0.3), &env)?;
-        let m = m_rb + m_a;
-        let m_inv = m
-            .try_inverse()
-            .ok_or(Error::NotPositiveDefinite { name: "M" })?;
-        let mass = spheroid_mass(a, b, &env)?;
-        let weight = mass * env.gravity;
-        let i_g = spheroid_inertia(mass, a, b);
+        let (hull, inertia) = SpheroidHull::new(c(1.0096), &env)?;
+        let (m, a, weight) = (inertia.m, hull.a, hull.weight);
         // MSS Dmtrx for a submerged vehicle: T₃ = T₂, ω₄,₅ = √(W (z_g − z_b) / M₄₄,₅₅).
         let (t1, t2, t6, z4, z5) = (c(20.0), c(20.0), c(1.0), c(0.3), c(0.8));
-        let bg_z = r_bg.z - r_bb.z;
+        let bg_z = hull.r_bg.z - hull.r_bb.z;
         let w4 = (weight * bg_z / m[(3, 3)]).sqrt();
         let w5 = (weight * bg_z / m[(4, 4)]).sqrt();
         let d_diag = Vector6::new(
@@ -196,21 +158,8 @@ impl<T: Real> Remus100<T> {
         let s_fin = c(0.00665);
         Ok(Self {
             env,
-            length,
-            diameter,
-            a,
-            b,
-            planform_area,
-            cd0,
-            r_bg,
-            r_bb,
-            mass,
-            i_g,
-            weight,
-            m_rb,
-            m_a,
-            m,
-            m_inv,
+            hull,
+            inertia,
             d_diag,
             d_prop: c(0.14),
             t_prop: c(0.1),
@@ -231,31 +180,14 @@ impl<T: Real> Remus100<T> {
         })
     }
 
-    /// The environment the model was built with.
-    pub fn environment(&self) -> &Environment<T> {
-        &self.env
-    }
-
-    /// The constant 6×6 mass matrix `M = M_RB + M_A` about the CO (kg, kg·m, kg·m²); MSS:
-    /// `[~,~,M] = remus100()`.
-    pub fn mass_matrix(&self) -> &Matrix6<T> {
-        &self.m
-    }
-
-    /// The rigid-body mass matrix `M_RB` about the CO.
-    pub fn rigid_body_mass_matrix(&self) -> &Matrix6<T> {
-        &self.m_rb
-    }
-
-    /// The added-mass matrix `M_A`.
-    pub fn added_mass_matrix(&self) -> &Matrix6<T> {
-        &self.m_a
-    }
-
-    /// The weight `W = m g = B` (N).
-    pub fn weight(&self) -> T {
-        self.weight
-    }
+    vessel_accessors!(inherent:
+        environment,
+        /// MSS: `[~,~,M] = remus100()`.
+        mass_matrix,
+        rigid_body_mass_matrix,
+        added_mass_matrix,
+        weight,
+    );
 
     /// The input limits `(δ_max, n_max)`: 20° (rad) for both fins and 1525 rpm (rad/s).
     pub fn input_limits(&self) -> (T, T) {
@@ -336,9 +268,9 @@ impl<T: Real> Remus100<T> {
         );
 
         let tau_ld = lift_drag_force_from_velocity(
-            self.diameter,
-            self.planform_area,
-            self.cd0,
+            self.hull.diameter,
+            self.hull.planform_area,
+            self.hull.cd0,
             nu_r[0],
             nu_r[2],
             u_r,
@@ -346,9 +278,9 @@ impl<T: Real> Remus100<T> {
             &self.env,
         )?;
         let tau_cf = cross_flow_drag(
-            self.length,
-            self.diameter,
-            self.diameter,
+            self.hull.length,
+            self.hull.diameter,
+            self.hull.diameter,
             &nu_r,
             CrossFlowDragModel::Cylinder,
             &self.env,
@@ -359,7 +291,7 @@ impl<T: Real> Remus100<T> {
         // as vectors: a = v_r + ω × r_g, b = m ω × a, C_RB ν_r = [b; r_g × b − (I_g ω) × ω].
         // C_A(ν_r) without Munk moments.
         let c_rb_nu = self.rigid_body_coriolis(&omega, &nu_r);
-        let c_a = coriolis_force_without_munk(&self.m_a, &nu_r);
+        let c_a = coriolis_force_without_munk(&self.inertia.m_a, &nu_r);
 
         // Linear damping, the surge term fading with the speed over ground (fixed MSS bug).
         let u_g = (nu[0] * nu[0] + nu[1] * nu[1]).sqrt();
@@ -368,11 +300,11 @@ impl<T: Real> Remus100<T> {
         let damping = d_lin.component_mul(&nu_r) - tau_ld - tau_cf;
 
         let restoring = restoring_rotation(
-            self.weight,
-            self.weight,
+            self.hull.weight,
+            self.hull.weight,
             &body.rotation,
-            &self.r_bg,
-            &self.r_bb,
+            &self.hull.r_bg,
+            &self.hull.r_bb,
         );
         Ok(Forces {
             coriolis: c_rb_nu + c_a,
@@ -386,7 +318,75 @@ impl<T: Real> Remus100<T> {
     /// `C_RB(ω) ν_r` (N, N·m) of the spheroid ([`spheroid_coriolis_force`]).
     #[inline]
     fn rigid_body_coriolis(&self, omega: &Vector3<T>, nu_r: &Vector6<T>) -> Vector6<T> {
-        spheroid_coriolis_force(self.mass, &self.i_g, &self.r_bg, omega, nu_r)
+        spheroid_coriolis_force(self.hull.mass, &self.hull.i_g, &self.hull.r_bg, omega, nu_r)
+    }
+}
+
+/// The REMUS 100 hull as MSS (`remus100.m`) and PythonVehicleSimulator (`torpedo.py`) model
+/// it, shared by [`Remus100`] and the [`Torpedo`](super::torpedo::Torpedo): a prolate spheroid,
+/// neutrally buoyant (`B = W`), with the CG below the CO = CB.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct SpheroidHull<T: Real> {
+    /// Hull length L = 1.6 m and diameter D = 0.19 m (remus100.m; Prestero 2001).
+    pub(crate) length: T,
+    pub(crate) diameter: T,
+    /// Spheroid semi-axes `a = s L/2`, `b = s D/2` (m), `s` the scale given to
+    /// [`SpheroidHull::new`].
+    pub(crate) a: T,
+    pub(crate) b: T,
+    /// Planform area S = 0.7 L D (m²) and parasitic drag coefficient `CD_0 = C_d π b² / S` with
+    /// `C_d = 0.42` (remus100.m; Allen et al. 2000).
+    pub(crate) planform_area: T,
+    pub(crate) cd0: T,
+    /// CG relative to the CO, `r_bg = [0, 0, 0.02]` m; the CB is at the CO (remus100.m).
+    pub(crate) r_bg: Vector3<T>,
+    pub(crate) r_bb: Vector3<T>,
+    /// Mass `m = 4/3 π ρ a b²` (kg) and the spheroid's inertia about the CG,
+    /// `I_g = diag(2/5 m b², 1/5 m (a² + b²), 1/5 m (a² + b²))` (kg·m²) (MSS `spheroid`).
+    pub(crate) mass: T,
+    pub(crate) i_g: Vector3<T>,
+    /// Weight `W = m g` (N); buoyancy `B = W` (remus100.m).
+    pub(crate) weight: T,
+}
+
+impl<T: Real> SpheroidHull<T> {
+    /// The hull with semi-axes scaled by `scale` (1.0096 in remus100.m, so that m = 31.9 kg at
+    /// ρ = 1025 kg/m³; 1 in torpedo.py) in `env`, and its inertia: `M_RB` of the spheroid about
+    /// the CO and `M_A` (Imlay 1961 spheroid, `A₄₄ = 0.3 I_x`), remus100.m.
+    ///
+    /// # Errors
+    /// As [`spheroid_rigid_body`], [`spheroid_added_mass`] and [`spheroid_mass`];
+    /// [`Error::NotPositiveDefinite`](crate::error::Error::NotPositiveDefinite) if `M` cannot be inverted (not for a valid environment).
+    pub(crate) fn new(scale: T, env: &Environment<T>) -> Result<(Self, Inertia<T>)> {
+        let c = |x: f64| cst::<T>(x);
+        let length = c(1.6);
+        let diameter = c(0.19);
+        let a = scale * length / c(2.0);
+        let b = scale * diameter / c(2.0);
+        let planform_area = c(0.7) * length * diameter;
+        let cd0 = c(0.42) * T::pi() * b * b / planform_area;
+        let r_bg = Vector3::new(T::zero(), T::zero(), c(0.02));
+        let r_bb = Vector3::zeros();
+        let (m_rb, _) = spheroid_rigid_body(a, b, &Vector3::zeros(), &r_bg, env)?;
+        let m_a = spheroid_added_mass(a, b, c(0.3), env)?;
+        let inertia = Inertia::new(m_rb, m_a)?;
+        let mass = spheroid_mass(a, b, env)?;
+        let weight = mass * env.gravity;
+        let i_g = spheroid_inertia(mass, a, b);
+        let hull = Self {
+            length,
+            diameter,
+            a,
+            b,
+            planform_area,
+            cd0,
+            r_bg,
+            r_bb,
+            mass,
+            i_g,
+            weight,
+        };
+        Ok((hull, inertia))
     }
 }
 
@@ -421,55 +421,30 @@ const N_MAX: f64 = 1525.0 * 2.0 * core::f64::consts::PI / 60.0;
 impl<T: Real> Vessel<T> for Remus100<T> {
     vessel_accessors!(SIGNATURE);
 
-    fn forces(&self, body: &Body<'_, T>, u: &[T]) -> Result<Forces<T>> {
-        let mut f = self.terms(body, u)?;
-        f.current_inertia = self.m * body.nu_c_dot;
-        Ok(f)
-    }
-
-    /// `ν̇ = ν̇_c + M⁻¹ (τ + w − C − D − g)`, equal to the default from [`Vessel::forces`] to
-    /// rounding without forming `M ν̇_c`.
-    #[inline(always)]
-    fn acceleration(&self, body: &Body<'_, T>, u: &[T], w: &Vector6<T>) -> Result<Vector6<T>> {
-        let f = self.terms(body, u)?;
-        let nu_dot = body.nu_c_dot + self.m_inv * f.net(w);
-        check_finite("nu_dot", nu_dot.iter())?;
-        Ok(nu_dot)
-    }
+    relative_velocity_terms!(|self, body, u| self.terms(body, u)?);
 }
 
 vessel_forms!(Remus100, SIGNATURE, inputs = 3, euler = 12, quaternion = 13);
 
-/// The REMUS 100 on another scalar: [`Remus100::new`] in the cast environment (the model has no other parameters).
-impl<T: Real> crate::model::Cast for Remus100<T> {
-    type On<S: Real> = Remus100<S>;
-
-    fn cast<S: Real>(&self) -> Result<Remus100<S>> {
-        Remus100::new(crate::model::Cast::cast(&self.env)?)
-    }
-
-    fn current(&self) -> Option<crate::environment::Current<f64>> {
-        crate::model::vessel_current(self)
-    }
-
-    fn cast_in_current<S: Real>(
-        &self,
-        current: crate::environment::Current<S>,
-    ) -> Result<Remus100<S>> {
-        crate::model::vessel_cast_in_current(self, current)
-    }
-}
+vessel_cast!(
+    /// The REMUS 100 on another scalar: [`Remus100::new`] in the cast environment (the model has no other parameters).
+    Remus100,
+    |self| { Remus100::new(crate::model::Cast::cast(&self.env)?) }
+);
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::coriolis;
+    use crate::error::Error;
     use crate::integrators::FixedStep;
-    use crate::kinematics::{euler, quaternion};
+    use crate::kinematics::euler;
     use crate::model::Model;
+    use crate::model::testing::{
+        VesselCase, check_vessel_case, finite_f32_derivative, to_quaternion_state,
+    };
     use crate::simulation::simulate;
     use approx::assert_relative_eq;
-    use nalgebra::UnitQuaternion;
 
     const RPM: f64 = 2.0 * core::f64::consts::PI / 60.0;
 
@@ -483,74 +458,17 @@ mod tests {
         ])
     }
 
-    fn to_quaternion_state(x: &SVector<f64, 12>) -> SVector<f64, 13> {
-        let q = UnitQuaternion::from_euler_angles(x[3], x[4], x[5]);
-        let qa = quaternion::to_array(&q);
-        let mut xq = SVector::<f64, 13>::zeros();
-        xq.fixed_rows_mut::<3>(0).copy_from(&x.fixed_rows::<3>(0));
-        xq.fixed_rows_mut::<4>(3).copy_from(&qa);
-        xq.fixed_rows_mut::<6>(7).copy_from(&x.fixed_rows::<6>(6));
-        xq
-    }
-
     #[test]
-    fn euler_and_quaternion_derivatives_agree() {
-        let env = Environment {
-            current: crate::Current {
-                speed: 0.4,
-                direction: 1.0,
-                vertical: 0.05,
-            },
-            ..Default::default()
-        };
-        let m = Remus100::new(env).unwrap();
-        let x = euler_state();
-        let xq = to_quaternion_state(&x);
-        let u = Vector3::new(0.1, -0.2, 1200.0 * RPM);
-        let fe = Model::<f64, 12, 3>::derivative(&m, 0.0, &x, &u).unwrap();
-        let fq = Model::<f64, 13, 3>::derivative(&m, 0.0, &xq, &u).unwrap();
-        for i in 0..6 {
-            assert_relative_eq!(fe[6 + i], fq[7 + i], epsilon = 1e-12, max_relative = 1e-12);
-        }
-        for i in 0..3 {
-            assert_relative_eq!(fe[i], fq[i], epsilon = 1e-12);
-        }
-        // q̇ is consistent with the Euler-angle rates: T(q) ω from the same ω.
-        let q = UnitQuaternion::from_euler_angles(x[3], x[4], x[5]);
-        let omega = Vector3::new(x[9], x[10], x[11]);
-        let qd = quaternion::derivative(&q, &omega);
-        assert_relative_eq!(fq.fixed_rows::<4>(3).into_owned(), qd, epsilon = 1e-14);
-    }
-
-    #[test]
-    fn terms_satisfy_the_equations_of_motion_with_a_current() {
+    fn shared_vessel_checks_with_a_current() {
         let mut m = auv();
-        let current = crate::Current {
-            speed: 0.5,
-            direction: 2.0,
-            vertical: 0.05,
-        };
-        crate::model::testing::check_vessel::<_, 12, 13, 3>(
-            &mut m,
-            current,
-            1.5,
-            50,
-            |r| {
-                Vector3::new(
-                    r.uniform(-0.4, 0.4),
-                    r.uniform(-0.4, 0.4),
-                    r.uniform(-50.0, 160.0),
-                )
-            },
-            |_, _| {},
+        let inputs = [(-0.4, 0.4), (-0.4, 0.4), (-50.0, 160.0)];
+        let u = Vector3::new(0.1, -0.2, 1200.0 * RPM);
+        let case = VesselCase::new(1.5, euler_state(), u, inputs).names(
+            &STATE_NAMES_EULER,
+            &STATE_NAMES_QUATERNION,
+            &INPUT_NAMES,
         );
-        // The views and the direct impls are one model.
-        let x = euler_state();
-        let u = Vector3::new(0.1, 0.05, 100.0);
-        assert_eq!(
-            m.euler().derivative(0.0, &x, &u).unwrap(),
-            Model::<f64, 12, 3>::derivative(&m, 0.0, &x, &u).unwrap()
-        );
+        check_vessel_case::<_, 12, 13, 3>(&mut m, &case);
         let sig = m.euler().signature();
         assert_eq!(sig.n_x(), 12);
         assert_eq!(sig.state_index(crate::model::Role::Yaw), Some(5));
@@ -580,7 +498,7 @@ mod tests {
         let energy = |x: &SVector<f64, 12>| {
             let nu: Vector6<f64> = x.fixed_rows::<6>(6).into_owned();
             let r = euler::rotation(&Vector3::new(x[3], x[4], x[5]));
-            let pe = m.weight() * m.r_bg.z * (1.0 - r[(2, 2)]);
+            let pe = m.weight() * m.hull.r_bg.z * (1.0 - r[(2, 2)]);
             (coriolis::kinetic_energy(m.mass_matrix(), &nu), pe)
         };
         let (ke0, _) = energy(&out[0]);
@@ -639,7 +557,7 @@ mod tests {
             Model::<f64, 12, 3>::derivative(&m, 0.0, &x, &Vector3::zeros()),
             Err(Error::EulerSingularity { .. })
         ));
-        let mut xq = to_quaternion_state(&euler_state());
+        let mut xq = to_quaternion_state::<12, 13>(&euler_state());
         xq[3] *= 2.0;
         assert!(Model::<f64, 13, 3>::derivative(&m, 0.0, &xq, &Vector3::zeros()).is_err());
         let mut x = euler_state();
@@ -652,7 +570,8 @@ mod tests {
         let m = auv();
         let omega = Vector3::new(0.3, -0.2, 0.5);
         let nu_r = Vector6::new(1.2, -0.3, 0.2, 0.1, -0.4, 0.25);
-        let (_, c_rb) = spheroid_rigid_body(m.a, m.b, &omega, &m.r_bg, &m.env).unwrap();
+        let (_, c_rb) =
+            spheroid_rigid_body(m.hull.a, m.hull.b, &omega, &m.hull.r_bg, &m.env).unwrap();
         assert_relative_eq!(
             m.rigid_body_coriolis(&omega, &nu_r),
             c_rb * nu_r,
@@ -675,22 +594,15 @@ mod tests {
         assert!(mm.cholesky().is_some());
         let x = euler_state();
         assert_relative_eq!(m.speed(&x), (1.4f64 * 1.4 + 0.01 + 0.0025).sqrt());
-        assert_relative_eq!(m.speed(&to_quaternion_state(&x)), m.speed(&x));
+        assert_relative_eq!(m.speed(&to_quaternion_state::<12, 13>(&x)), m.speed(&x));
     }
 
     #[test]
     fn builds_and_runs_in_f32() {
         let m = Remus100::<f32>::new(Environment::default()).unwrap();
-        let mut x = SVector::<f32, 12>::zeros();
-        x[6] = 1.5;
-        let f =
-            Model::<f32, 12, 3>::derivative(&m, 0.0, &x, &Vector3::new(0.1, 0.1, 100.0)).unwrap();
-        assert!(f.iter().all(|v| v.is_finite()));
-        let mut xq = SVector::<f32, 13>::zeros();
-        xq[3] = 1.0;
-        xq[7] = 1.5;
-        let fq =
-            Model::<f32, 13, 3>::derivative(&m, 0.0, &xq, &Vector3::new(0.1, 0.1, 100.0)).unwrap();
+        let u = Vector3::new(0.1, 0.1, 100.0);
+        let f = finite_f32_derivative::<_, 12, 3>(&m, 1.5, &[], &u);
+        let fq = finite_f32_derivative::<_, 13, 3>(&m, 1.5, &[], &u);
         assert!((f[6] - fq[7]).abs() < 1e-4);
     }
 }

@@ -83,7 +83,8 @@ use nalgebra::{Matrix3, Matrix6, SVector, Vector3, Vector6};
 
 use crate::error::{Error, Result, check_finite};
 use crate::model::{
-    Body, Forces, InputSpec, Role, Vessel, VesselSignature, vessel_accessors, vessel_forms,
+    Forces, Inertia, InputSpec, Role, Vessel, VesselSignature, relative_velocity_terms,
+    vessel_accessors, vessel_cast, vessel_forms,
 };
 use crate::real::{Real, cst, to_f64};
 use crate::restoring::restoring_rotation;
@@ -334,9 +335,7 @@ pub struct Remus100Prestero<T: Real = f64> {
     kappa: T,
     /// The fin angle limit `δ_max` (rad), [`MAX_FIN_ANGLE`].
     fin_limit: T,
-    m_rb: Matrix6<T>,
-    m: Matrix6<T>,
-    m_inv: Matrix6<T>,
+    inertia: Inertia<T>,
 }
 
 impl<T: Real> Remus100Prestero<T> {
@@ -382,13 +381,7 @@ impl<T: Real> Remus100Prestero<T> {
             z, z, k.m_wdot, z, k.m_qdot, z,
             z, k.n_vdot, z, z, z, k.n_rdot,
         );
-        let m = m_rb + m_a;
-        if m.cholesky().is_none() {
-            return Err(Error::NotPositiveDefinite { name: "M_RB + M_A" });
-        }
-        let m_inv = m
-            .try_inverse()
-            .ok_or(Error::NotPositiveDefinite { name: "M_RB + M_A" })?;
+        let inertia = Inertia::positive_definite(m_rb, m_a)?;
         Ok(Self {
             weight: mass * env.gravity,
             env,
@@ -399,15 +392,8 @@ impl<T: Real> Remus100Prestero<T> {
             r_b: Vector3::zeros(),
             kappa: c(PRESTERO_TORQUE / PRESTERO_THRUST),
             fin_limit: c(MAX_FIN_ANGLE),
-            m_rb,
-            m,
-            m_inv,
+            inertia,
         })
-    }
-
-    /// The environment the model was built with.
-    pub fn environment(&self) -> &Environment<T> {
-        &self.env
     }
 
     /// The coefficient table.
@@ -415,10 +401,7 @@ impl<T: Real> Remus100Prestero<T> {
         &self.coeff
     }
 
-    /// `M = M_RB + M_A` (kg, kg·m, kg·m²).
-    pub fn mass_matrix(&self) -> &Matrix6<T> {
-        &self.m
-    }
+    vessel_accessors!(inherent: environment, mass_matrix);
 
     /// The mass (kg), weight `W = m g` and buoyancy `B` (N).
     pub fn mass_weight_buoyancy(&self) -> (T, T, T) {
@@ -507,7 +490,7 @@ impl<T: Real> Remus100Prestero<T> {
             k.n_uudr * u2 * dr,
         );
         Forces {
-            coriolis: coriolis::force(&self.m_rb, nu),
+            coriolis: coriolis::force(&self.inertia.m_rb, nu),
             damping: -hydro,
             restoring: restoring_rotation(self.weight, self.buoyancy, r, &self.r_g, &self.r_b),
             actuator,
@@ -563,25 +546,11 @@ pub const SIGNATURE: VesselSignature = VesselSignature {
 /// `actuator = τ_fins + τ_prop = [X_prop, Y_uuδr u_r² δ_r, Z_uuδs u_r² δ_s, κ X_prop,
 /// M_uuδs u_r² δ_s, N_uuδr u_r² δ_r]`; `current_inertia = M ν̇_c`. (The thesis has no current;
 /// in Fossen's form of its equations the current enters through `ν_r = ν − ν_c`, with the
-/// [`Body`]'s `ν_c = [Rᵀ v_cⁿ; 0₃]` and `ν̇_c = [−ω × v_c^b; 0₃]`.)
+/// [`Body`](crate::model::Body)'s `ν_c = [Rᵀ v_cⁿ; 0₃]` and `ν̇_c = [−ω × v_c^b; 0₃]`.)
 impl<T: Real> Vessel<T> for Remus100Prestero<T> {
     vessel_accessors!(SIGNATURE);
 
-    fn forces(&self, body: &Body<'_, T>, u: &[T]) -> Result<Forces<T>> {
-        let mut f = self.terms(&body.nu_r(), &body.rotation, u);
-        f.current_inertia = self.m * body.nu_c_dot;
-        Ok(f)
-    }
-
-    /// `ν̇ = ν̇_c + M⁻¹ (τ + w − C − D − g)`, equal to the default from [`Vessel::forces`] to
-    /// rounding without forming `M ν̇_c`.
-    #[inline(always)]
-    fn acceleration(&self, body: &Body<'_, T>, u: &[T], w: &Vector6<T>) -> Result<Vector6<T>> {
-        let f = self.terms(&body.nu_r(), &body.rotation, u);
-        let nu_dot = body.nu_c_dot + self.m_inv * f.net(w);
-        check_finite("nu_dot", nu_dot.iter())?;
-        Ok(nu_dot)
-    }
+    relative_velocity_terms!(|self, body, u| self.terms(&body.nu_r(), &body.rotation, u));
 }
 
 vessel_forms!(
@@ -592,38 +561,28 @@ vessel_forms!(
     quaternion = 13
 );
 
-/// The Prestero REMUS 100 on another scalar with its own coefficient table (for example the unadjusted table of the thesis), every coefficient converted by [`recast`](crate::model::recast).
-impl<T: Real> crate::model::Cast for Remus100Prestero<T> {
-    type On<S: Real> = Remus100Prestero<S>;
-
-    fn cast<S: Real>(&self) -> Result<Remus100Prestero<S>> {
+vessel_cast!(
+    /// The Prestero REMUS 100 on another scalar with its own coefficient table (for example the unadjusted table of the thesis), every coefficient converted by [`recast`](crate::model::recast).
+    Remus100Prestero,
+    |self| {
         Remus100Prestero::with_coefficients(
             self.coefficients().map(crate::model::recast),
             crate::model::Cast::cast(self.environment())?,
         )
     }
-
-    fn current(&self) -> Option<crate::environment::Current<f64>> {
-        crate::model::vessel_current(self)
-    }
-
-    fn cast_in_current<S: Real>(
-        &self,
-        current: crate::environment::Current<S>,
-    ) -> Result<Remus100Prestero<S>> {
-        crate::model::vessel_cast_in_current(self, current)
-    }
-}
+);
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::integrators::FixedStep;
-    use crate::kinematics::quaternion;
+    use crate::model::Body;
     use crate::model::Model;
+    use crate::model::testing::{
+        VesselCase, check_input_signs, check_vessel_case, finite_f32_derivative,
+    };
     use crate::simulation::simulate;
     use approx::assert_relative_eq;
-    use nalgebra::UnitQuaternion;
 
     fn auv() -> Remus100Prestero<f64> {
         Remus100Prestero::new(Environment::default()).unwrap()
@@ -836,59 +795,21 @@ mod tests {
     }
 
     #[test]
-    fn euler_and_quaternion_agree() {
-        let m = auv();
-        let x = SVector::<f64, 12>::from_column_slice(&[
-            1.0, -2.0, 5.0, 0.1, -0.15, 0.7, 1.4, 0.1, -0.05, 0.02, -0.03, 0.05,
-        ]);
-        let q = quaternion::to_array(&UnitQuaternion::from_euler_angles(x[3], x[4], x[5]));
-        let mut xq = SVector::<f64, 13>::zeros();
-        xq.fixed_rows_mut::<3>(0).copy_from(&x.fixed_rows::<3>(0));
-        xq.fixed_rows_mut::<4>(3).copy_from(&q);
-        xq.fixed_rows_mut::<6>(7).copy_from(&x.fixed_rows::<6>(6));
-        let u = Vector3::new(0.1, -0.05, 3.0);
-        let fe = Model::<f64, 12, 3>::derivative(&m, 0.0, &x, &u).unwrap();
-        let fq = Model::<f64, 13, 3>::derivative(&m, 0.0, &xq, &u).unwrap();
-        for i in 0..6 {
-            assert_relative_eq!(fe[6 + i], fq[7 + i], epsilon = 1e-12, max_relative = 1e-12);
-        }
-        for i in 0..3 {
-            assert_relative_eq!(fe[i], fq[i], epsilon = 1e-12);
-        }
-    }
-
-    #[test]
-    fn terms_satisfy_the_equations_of_motion_with_a_current() {
+    fn shared_vessel_checks_with_a_current() {
         let mut m = auv();
-        let current = crate::Current {
-            speed: 0.5,
-            direction: 2.0,
-            vertical: 0.05,
-        };
         let fin = MAX_FIN_ANGLE;
-        crate::model::testing::check_vessel::<_, 12, 13, 3>(
-            &mut m,
-            current,
-            1.5,
-            50,
-            |r| {
-                Vector3::new(
-                    r.uniform(-1.2 * fin, 1.2 * fin),
-                    r.uniform(-1.2 * fin, 1.2 * fin),
-                    r.uniform(-1.0, 8.0),
-                )
-            },
-            |_, _| {},
-        );
-        // The views and the direct impls are one model.
         let x = SVector::<f64, 12>::from_column_slice(&[
             1.0, -2.0, 5.0, 0.1, -0.15, 0.7, 1.4, 0.1, -0.05, 0.02, -0.03, 0.05,
         ]);
         let u = Vector3::new(0.1, -0.05, 3.0);
-        assert_eq!(
-            m.euler().derivative(0.0, &x, &u).unwrap(),
-            Model::<f64, 12, 3>::derivative(&m, 0.0, &x, &u).unwrap()
+        let f = 1.2 * fin;
+        let inputs = [(-f, f), (-f, f), (-1.0, 8.0)];
+        let case = VesselCase::new(1.5, x, u, inputs).names(
+            &STATE_NAMES_EULER,
+            &STATE_NAMES_QUATERNION,
+            &INPUT_NAMES,
         );
+        check_vessel_case::<_, 12, 13, 3>(&mut m, &case);
         // The net force is the trait's terms at the same ν_r and R (no current: ν_r = ν).
         let m = auv();
         let r = crate::kinematics::euler::rotation(&Vector3::new(x[3], x[4], x[5]));
@@ -913,17 +834,6 @@ mod tests {
         use crate::model::Role;
         let m = auv();
         let sig = m.euler().signature();
-        let names: Vec<&str> = sig.states().map(|q| q.name).collect();
-        assert_eq!(names, STATE_NAMES_EULER);
-        let names: Vec<&str> = m
-            .quaternion()
-            .signature()
-            .states()
-            .map(|q| q.name)
-            .collect();
-        assert_eq!(names, STATE_NAMES_QUATERNION);
-        let inputs: Vec<&str> = sig.inputs.iter().map(|s| s.quantity.name).collect();
-        assert_eq!(inputs, INPUT_NAMES);
         assert_eq!(sig.input_index(Role::Force(0)), Some(2));
         assert_eq!(sig.inputs[0].max, MAX_FIN_ANGLE);
         assert_eq!(sig.inputs[1].min, -MAX_FIN_ANGLE);
@@ -933,12 +843,8 @@ mod tests {
         let mut x0 = SVector::<f64, 12>::zeros();
         x0[2] = 5.0;
         x0[6] = 1.5;
-        let rates = |u: Vector3<f64>| Model::<f64, 12, 3>::derivative(&m, 0.0, &x0, &u).unwrap();
-        let base = rates(Vector3::new(0.0, 0.0, PRESTERO_THRUST));
-        let dr = rates(Vector3::new(0.1, 0.0, PRESTERO_THRUST));
-        let ds = rates(Vector3::new(0.0, 0.1, PRESTERO_THRUST));
-        assert!((dr[11] - base[11]) * f64::from(sig.inputs[0].sign) > 0.0);
-        assert!((ds[10] - base[10]) * f64::from(sig.inputs[1].sign) > 0.0);
+        let u0 = Vector3::new(0.0, 0.0, PRESTERO_THRUST);
+        check_input_signs(&m.euler(), &x0, &u0, &[(0, 0.1), (1, 0.1)]);
         assert_eq!((sig.inputs[0].sign, sig.inputs[1].sign), (-1, -1));
     }
 
@@ -997,10 +903,6 @@ mod tests {
         x[4] = core::f64::consts::FRAC_PI_2;
         assert!(Model::<f64, 12, 3>::derivative(&m, 0.0, &x, &Vector3::zeros()).is_err());
         let m32 = Remus100Prestero::<f32>::new(Environment::default()).unwrap();
-        let mut x = SVector::<f32, 12>::zeros();
-        x[6] = 1.5;
-        let f =
-            Model::<f32, 12, 3>::derivative(&m32, 0.0, &x, &Vector3::new(0.1, 0.1, 3.86)).unwrap();
-        assert!(f.iter().all(|v| v.is_finite()));
+        finite_f32_derivative::<_, 12, 3>(&m32, 1.5, &[], &Vector3::new(0.1, 0.1, 3.86));
     }
 }

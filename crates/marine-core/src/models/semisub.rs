@@ -67,7 +67,8 @@ use crate::Environment;
 use crate::error::{Error, Result, check_finite};
 use crate::math::h_matrix;
 use crate::model::{
-    Body, FORCE_INPUTS, Forces, Vessel, VesselSignature, vessel_accessors, vessel_forms,
+    Body, FORCE_INPUTS, Forces, Inertia, Vessel, VesselSignature, vessel_accessors, vessel_cast,
+    vessel_forms,
 };
 use crate::real::{Real, cst, to_f64};
 
@@ -76,9 +77,8 @@ pub const STATE_NAMES: [&str; 12] = [
     "x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r",
 ];
 /// Names of the 13 quaternion states `[p; q; ν]` (scalar-first quaternion at index 3).
-pub const STATE_NAMES_QUATERNION: [&str; 13] = [
-    "x", "y", "z", "eta", "eps1", "eps2", "eps3", "u", "v", "w", "p", "q", "r",
-];
+pub const STATE_NAMES_QUATERNION: [&str; 13] =
+    crate::model::quaternion_state_names::<12, 13>(&STATE_NAMES);
 /// Names of the six inputs `τ = [X, Y, Z, K, M, N]` (N, N·m).
 pub const INPUT_NAMES: [&str; 6] = ["X", "Y", "Z", "K", "M", "N"];
 
@@ -196,12 +196,9 @@ enum Formulas {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Semisub<T: Real = f64> {
     env: Environment<T>,
-    m_rb: Matrix6<T>,
-    m_a: Matrix6<T>,
-    m: Matrix6<T>,
+    inertia: Inertia<T>,
     d: Matrix6<T>,
     g: Matrix6<T>,
-    m_inv: Matrix6<T>,
     m_inv_d: Matrix6<T>,
     m_inv_g: Matrix6<T>,
     r_g: Vector3<T>,
@@ -470,7 +467,7 @@ impl<T: Real> Semisub<T> {
         ));
         let m_rb = transfer(&m_rb_cg, &r_g);
         let m_cg = transfer(&m_a, &(-r_g)) + m_rb_cg;
-        let mm = m_rb + m_a;
+        let inertia = Inertia::new(m_rb, m_a)?;
 
         // Damping at the CG.
         let beta = c(0.995);
@@ -485,20 +482,14 @@ impl<T: Real> Semisub<T> {
             m_cg[(5, 5)] / tc.z,
         ));
         let d = transfer(&d_cg, &r_g);
-        let m_inv = mm
-            .try_inverse()
-            .ok_or(Error::NotPositiveDefinite { name: "M" })?;
         let zeta = Vector3::new(v / c(2.0), v / c(2.0), v / c(2.0));
         Ok(Self {
             env,
-            m_rb,
-            m_a,
-            m: mm,
+            inertia,
             d,
             g,
-            m_inv,
-            m_inv_d: m_inv * d,
-            m_inv_g: m_inv * g,
+            m_inv_d: inertia.m_inv * d,
+            m_inv_g: inertia.m_inv * g,
             r_g,
             r_b: r_cb,
             gm: [gm_t, gm_l],
@@ -507,35 +498,14 @@ impl<T: Real> Semisub<T> {
         })
     }
 
-    /// The environment the model was built with.
-    pub fn environment(&self) -> &Environment<T> {
-        &self.env
-    }
-
-    /// `M = M_RB + M_A` about the CO (kg, kg·m, kg·m²).
-    pub fn mass_matrix(&self) -> &Matrix6<T> {
-        &self.m
-    }
-
-    /// `M_RB` about the CO.
-    pub fn rigid_body_mass_matrix(&self) -> &Matrix6<T> {
-        &self.m_rb
-    }
-
-    /// `M_A` about the CO.
-    pub fn added_mass_matrix(&self) -> &Matrix6<T> {
-        &self.m_a
-    }
-
-    /// The linear damping `D` about the CO (kg/s, kg·m/s, kg·m²/s).
-    pub fn damping_matrix(&self) -> &Matrix6<T> {
-        &self.d
-    }
-
-    /// The restoring matrix `G` about the CO (N/m, N·m/rad).
-    pub fn restoring_matrix(&self) -> &Matrix6<T> {
-        &self.g
-    }
+    vessel_accessors!(inherent:
+        environment,
+        mass_matrix,
+        rigid_body_mass_matrix,
+        added_mass_matrix,
+        damping_matrix,
+        restoring_matrix,
+    );
 
     /// The CG and the CB relative to the CO (m), MSS `rCG`, `rCB`.
     pub fn centers(&self) -> (Vector3<T>, Vector3<T>) {
@@ -558,7 +528,8 @@ impl<T: Real> Semisub<T> {
         let mut out = [T::zero(); 3];
         for (k, i) in [2usize, 3, 4].into_iter().enumerate() {
             let z = self.zeta[k];
-            out[k] = T::two_pi() / ((self.g[(i, i)] / self.m[(i, i)]) * (T::one() - z * z)).sqrt();
+            out[k] = T::two_pi()
+                / ((self.g[(i, i)] / self.inertia.m[(i, i)]) * (T::one() - z * z)).sqrt();
         }
         out
     }
@@ -570,7 +541,7 @@ impl<T: Real> Semisub<T> {
     /// [`Error::NotPositiveDefinite`] if `M` has no Cholesky factor; [`Error::Infeasible`] if the
     /// modes cannot be told apart.
     pub fn coupled_natural_periods(&self) -> Result<[T; 3]> {
-        let ms = (self.m + self.m.transpose()) * cst::<T>(0.5);
+        let ms = (self.inertia.m + self.inertia.m.transpose()) * cst::<T>(0.5);
         let gs = (self.g + self.g.transpose()) * cst::<T>(0.5);
         let chol = ms
             .cholesky()
@@ -625,7 +596,7 @@ impl<T: Real> Semisub<T> {
     /// `M⁻¹D`, `M⁻¹G` of the constructor; `η` with the Euler angles of the pose.
     #[inline]
     fn linear_acceleration(&self, body: &Body<'_, T>, tau: &Vector6<T>) -> Vector6<T> {
-        body.nu_c_dot + self.m_inv * tau
+        body.nu_c_dot + self.inertia.m_inv * tau
             - self.m_inv_d * body.nu_r()
             - self.m_inv_g * body.eta_euler()
     }
@@ -653,7 +624,7 @@ impl<T: Real> Vessel<T> for Semisub<T> {
             damping: self.d * body.nu_r(),
             restoring: self.g * body.eta_euler(),
             actuator: Vector6::from_column_slice(u),
-            current_inertia: self.m * body.nu_c_dot,
+            current_inertia: self.inertia.m * body.nu_c_dot,
         };
         check_finite("forces", f.damping.iter().chain(f.restoring.iter()))?;
         Ok(f)
@@ -681,21 +652,17 @@ impl<T: Real> Vessel<T> for Semisub<T> {
 
 vessel_forms!(Semisub, SIGNATURE, inputs = 6, euler = 12, quaternion = 13);
 
-/// The semi-submersible on another scalar: the matrices built from the rig data (kg, N/m, …), the centres (m), `GM` (m), `∇` (m³) and the damping ratios, each converted by [`recast`](crate::model::recast) (the rig data are not kept, so the built model is converted).
-impl<T: Real> crate::model::Cast for Semisub<T> {
-    type On<S: Real> = Semisub<S>;
-
-    fn cast<S: Real>(&self) -> Result<Semisub<S>> {
+vessel_cast!(
+    /// The semi-submersible on another scalar: the matrices built from the rig data (kg, N/m, …), the centres (m), `GM` (m), `∇` (m³) and the damping ratios, each converted by [`recast`](crate::model::recast) (the rig data are not kept, so the built model is converted).
+    Semisub,
+    |self| {
         use crate::model::recast;
         let m = |a: &Matrix6<T>| a.map(recast::<T, S>);
         Ok(Semisub {
             env: self.env.cast()?,
-            m_rb: m(&self.m_rb),
-            m_a: m(&self.m_a),
-            m: m(&self.m),
+            inertia: self.inertia.cast(),
             d: m(&self.d),
             g: m(&self.g),
-            m_inv: m(&self.m_inv),
             m_inv_d: m(&self.m_inv_d),
             m_inv_g: m(&self.m_inv_g),
             r_g: self.r_g.map(recast),
@@ -705,23 +672,13 @@ impl<T: Real> crate::model::Cast for Semisub<T> {
             zeta: self.zeta.map(recast),
         })
     }
-
-    fn current(&self) -> Option<crate::environment::Current<f64>> {
-        crate::model::vessel_current(self)
-    }
-
-    fn cast_in_current<S: Real>(
-        &self,
-        current: crate::environment::Current<S>,
-    ) -> Result<Semisub<S>> {
-        crate::model::vessel_cast_in_current(self, current)
-    }
-}
+);
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::model::Model;
+    use crate::model::testing::{VesselCase, check_same_trajectory, check_vessel_case};
     use approx::assert_relative_eq;
     use nalgebra::SVector;
 
@@ -734,35 +691,21 @@ mod tests {
     }
 
     #[test]
-    fn terms_satisfy_the_equations_of_motion_with_a_current() {
+    fn shared_vessel_checks_with_a_current() {
         let mut s = Semisub::new(&RigData::mss_default(), env()).unwrap();
-        let current = crate::Current {
-            speed: 0.5,
-            direction: 2.0,
-            vertical: 0.0,
-        };
-        crate::model::testing::check_vessel::<_, 12, 13, 6>(
-            &mut s,
-            current,
-            0.5,
-            50,
-            |r| {
-                SVector::<f64, 6>::from_fn(|i, _| {
-                    let scale = if i < 3 { 2e6 } else { 2e8 };
-                    r.uniform(-scale, scale)
-                })
-            },
-            |_, _| {},
-        );
-        // The views and the direct impls are one model; the matrices are the model's.
+        let (f, m) = (2e6, 2e8);
         let x = SVector::<f64, 12>::from_column_slice(&[
             1.0, -2.0, 0.5, 0.02, -0.01, 0.3, 0.2, 0.1, 0.05, 0.001, 0.002, 0.003,
         ]);
         let tau = SVector::<f64, 6>::from_column_slice(&[1e5, 2e5, 0.0, 1e6, 1e6, 3e6]);
-        assert_eq!(
-            s.euler().derivative(0.0, &x, &tau).unwrap(),
-            Model::<f64, 12, 6>::derivative(&s, 0.0, &x, &tau).unwrap()
+        let inputs = [(-f, f), (-f, f), (-f, f), (-m, m), (-m, m), (-m, m)];
+        let case = VesselCase::new(0.5, x, tau, inputs).on_the_surface().names(
+            &STATE_NAMES,
+            &STATE_NAMES_QUATERNION,
+            &INPUT_NAMES,
         );
+        check_vessel_case::<_, 12, 13, 6>(&mut s, &case);
+        // The matrices are the model's.
         let nu = Vector6::new(0.3, 0.1, 0.0, 0.0, 0.0, 0.01);
         assert_eq!(Vessel::damping_matrix(&s, &nu), Some(*s.damping_matrix()));
         assert_eq!(Vessel::coriolis_matrix(&s, &nu), Some(Matrix6::zeros()));
@@ -776,10 +719,6 @@ mod tests {
 
     #[test]
     fn euler_and_quaternion_forms_give_the_same_trajectory() {
-        use crate::integrators::FixedStep;
-        use crate::kinematics::quaternion;
-        use crate::simulation::simulate;
-        use nalgebra::Vector4;
         let mut e = env();
         e.current = crate::Current {
             speed: 0.4,
@@ -790,33 +729,8 @@ mod tests {
         let x0 = SVector::<f64, 12>::from_column_slice(&[
             0.0, 0.0, 0.5, 0.03, -0.02, 0.3, 0.5, 0.1, 0.0, 0.001, 0.0, 0.002,
         ]);
-        let q0 = quaternion::to_array(&quaternion::from_euler(&Vector3::new(x0[3], x0[4], x0[5])));
-        let mut xq0 = SVector::<f64, 13>::zeros();
-        xq0.fixed_rows_mut::<3>(0).copy_from(&x0.fixed_rows::<3>(0));
-        xq0.fixed_rows_mut::<4>(3).copy_from(&q0);
-        xq0.fixed_rows_mut::<6>(7).copy_from(&x0.fixed_rows::<6>(6));
         let tau = SVector::<f64, 6>::from_column_slice(&[5e5, 2e5, 0.0, 1e6, -1e6, 3e6]);
-        let inputs = [tau; 400];
-        let mut oe = [SVector::<f64, 12>::zeros(); 401];
-        let mut oq = [SVector::<f64, 13>::zeros(); 401];
-        simulate(&s, FixedStep::Rk4, 0.0, 0.25, &x0, &inputs, &mut oe).unwrap();
-        simulate(&s, FixedStep::Rk4, 0.0, 0.25, &xq0, &inputs, &mut oq).unwrap();
-        let (a, b) = (oe[400], oq[400]);
-        let th = quaternion::to_euler(
-            &quaternion::from_array(&Vector4::new(b[3], b[4], b[5], b[6])).unwrap(),
-        );
-        for i in 0..3 {
-            assert!(
-                (a[i] - b[i]).abs() < 1e-6,
-                "position {i}: {} vs {}",
-                a[i],
-                b[i]
-            );
-            assert!((a[3 + i] - th[i]).abs() < 1e-9, "angle {i}");
-        }
-        for i in 0..6 {
-            assert!((a[6 + i] - b[7 + i]).abs() < 1e-8, "velocity {i}");
-        }
+        let a = check_same_trajectory::<_, 12, 13, 6>(&s, &x0, &tau, 0.25, 400, 1e-6);
         assert!(a[0] > 10.0, "the surge force moves the rig ahead: {}", a[0]);
     }
 

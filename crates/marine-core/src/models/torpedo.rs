@@ -60,24 +60,25 @@
 //! [`lift_drag_force`]: crate::hydrodynamics::lift_drag_force
 //! [`cross_flow_drag`]: crate::hydrodynamics::cross_flow_drag()
 
-use nalgebra::{Matrix6, SVector, Vector3, Vector4, Vector6};
+use nalgebra::{SVector, Vector3, Vector4, Vector6};
 
 use crate::Environment;
 use crate::actuators::{Fin, FirstOrderLag, Propeller, PropellerCurve};
 use crate::added_mass::coriolis_force_without_munk;
-use crate::error::{Error, Result, check_finite};
+use crate::error::Result;
 use crate::hydrodynamics::{
     CrossFlowDragModel, cross_flow_drag, hoerner, lift_drag_force_from_velocity,
-    spheroid_added_mass, spheroid_coriolis_force, spheroid_inertia, spheroid_mass,
-    spheroid_rigid_body,
+    spheroid_coriolis_force,
 };
 use crate::model::{
-    Body, Forces, InputSpec, Quantity, Role, Vessel, VesselSignature, vessel_accessors,
-    vessel_forms,
+    Body, Forces, Inertia, InputSpec, Quantity, Role, Vessel, VesselSignature,
+    relative_velocity_terms, vessel_accessors, vessel_cast, vessel_forms,
 };
 use crate::real::{Real, cst};
 use crate::restoring::restoring_rotation;
 use crate::thrusters::Thruster;
+
+use super::remus100::SpheroidHull;
 
 /// Names of the 17 Euler-angle states `[η; ν; δ₁…δ₄; n]`, in order.
 pub const STATE_NAMES_EULER: [&str; 17] = [
@@ -100,26 +101,8 @@ pub const STATE_NAMES_EULER: [&str; 17] = [
     "n",
 ];
 /// Names of the 18 quaternion states `[p; q; ν; δ₁…δ₄; n]` (scalar-first quaternion at index 3).
-pub const STATE_NAMES_QUATERNION: [&str; 18] = [
-    "x",
-    "y",
-    "z",
-    "eta",
-    "eps1",
-    "eps2",
-    "eps3",
-    "u",
-    "v",
-    "w",
-    "p",
-    "q",
-    "r",
-    "delta_r_top",
-    "delta_r_bottom",
-    "delta_s_port",
-    "delta_s_starboard",
-    "n",
-];
+pub const STATE_NAMES_QUATERNION: [&str; 18] =
+    crate::model::quaternion_state_names::<17, 18>(&STATE_NAMES_EULER);
 /// Names of the five inputs: four fin-angle commands (rad) and the shaft-speed command (rad/s),
 /// in PythonVehicleSimulator's order.
 pub const INPUT_NAMES: [&str; 5] = [
@@ -155,29 +138,13 @@ pub const INPUT_NAMES: [&str; 5] = [
 #[derive(Debug, Clone, PartialEq)]
 pub struct Torpedo<T: Real = f64> {
     env: Environment<T>,
-    /// Length L = 1.6 m, diameter D = 0.19 m (torpedo.py; remus100.m).
-    length: T,
-    diameter: T,
-    /// Spheroid semi-axes a = L/2, b = D/2 (m) (torpedo.py).
-    a: T,
-    b: T,
-    /// Planform area S = 0.7 L D (m²) and `C_D0 = 0.42 π b²/S` (torpedo.py; Allen et al. 2000).
-    planform_area: T,
-    cd0: T,
-    /// CG `[0, 0, 0.02]` m, CB at the CO (torpedo.py).
-    r_bg: Vector3<T>,
-    r_bb: Vector3<T>,
-    weight: T,
-    /// Mass `m = 4/3 π ρ a b²` (kg), the spheroid's inertia diagonal `I_g` about the CG (kg·m²)
-    /// and the hull's constant 2-D cross-flow coefficient `C_d = Hoerner(D, D)` (MSS
-    /// `spheroid`, `Hoerner`), computed once for the hot path.
-    mass: T,
-    i_g: Vector3<T>,
+    /// The REMUS 100 spheroid hull with `a = L/2`, `b = D/2` (torpedo.py): geometry, CG and CB,
+    /// mass, inertia and weight.
+    hull: SpheroidHull<T>,
+    /// The hull's constant 2-D cross-flow coefficient `C_d = Hoerner(D, D)` (MSS `Hoerner`),
+    /// computed once for the hot path.
     cd_cross_flow: T,
-    m_rb: Matrix6<T>,
-    m_a: Matrix6<T>,
-    m: Matrix6<T>,
-    m_inv: Matrix6<T>,
+    inertia: Inertia<T>,
     /// The linear damping diagonal before the `exp(−3 U_r)` fade of surge and sway.
     d_diag: Vector6<T>,
     fins: [Fin<T>; 4],
@@ -210,30 +177,15 @@ impl<T: Real> Torpedo<T> {
     /// [`Fin`] constructors reject zero or negative areas) and the default servos.
     ///
     /// # Errors
-    /// As [`Environment::validate`]; [`Error::NotPositiveDefinite`] if `M` cannot be inverted
+    /// As [`Environment::validate`]; [`Error::NotPositiveDefinite`](crate::error::Error::NotPositiveDefinite) if `M` cannot be inverted
     /// (not for a valid environment).
     pub fn with_fins(fins: [Fin<T>; 4], env: Environment<T>) -> Result<Self> {
         env.validate()?;
         let c = |x: f64| cst::<T>(x);
-        let length = c(1.6);
-        let diameter = c(0.19);
-        let a = length / c(2.0);
-        let b = diameter / c(2.0);
-        let planform_area = c(0.7) * length * diameter;
-        let cd0 = c(0.42) * T::pi() * b * b / planform_area;
-        let r_bg = Vector3::new(T::zero(), T::zero(), c(0.02));
-        let r_bb = Vector3::zeros();
-        let (m_rb, _) = spheroid_rigid_body(a, b, &Vector3::zeros(), &r_bg, &env)?;
-        let m_a = spheroid_added_mass(a, b, c(0.3), &env)?;
-        let m = m_rb + m_a;
-        let m_inv = m
-            .try_inverse()
-            .ok_or(Error::NotPositiveDefinite { name: "M" })?;
-        let mass = spheroid_mass(a, b, &env)?;
-        let weight = mass * env.gravity;
-        let i_g = spheroid_inertia(mass, a, b);
-        let cd_cross_flow = hoerner(diameter, diameter)?;
-        let bg_z = r_bg.z - r_bb.z;
+        let (hull, inertia) = SpheroidHull::new(T::one(), &env)?;
+        let (m, a, weight) = (inertia.m, hull.a, hull.weight);
+        let cd_cross_flow = hoerner(hull.diameter, hull.diameter)?;
+        let bg_z = hull.r_bg.z - hull.r_bb.z;
         let w_roll = (weight * bg_z / m[(3, 3)]).sqrt();
         let w_pitch = (weight * bg_z / m[(4, 4)]).sqrt();
         let (t_surge, t_sway, t_yaw) = (c(20.0), c(20.0), T::one());
@@ -258,22 +210,9 @@ impl<T: Real> Torpedo<T> {
         let shaft = FirstOrderLag::symmetric(c(0.1), c(1525.0) * c(2.0) * T::pi() / c(60.0))?;
         Ok(Self {
             env,
-            length,
-            diameter,
-            a,
-            b,
-            planform_area,
-            cd0,
-            r_bg,
-            r_bb,
-            weight,
-            mass,
-            i_g,
+            hull,
             cd_cross_flow,
-            m_rb,
-            m_a,
-            m,
-            m_inv,
+            inertia,
             d_diag,
             fins,
             fin_servo,
@@ -294,30 +233,7 @@ impl<T: Real> Torpedo<T> {
         self
     }
 
-    /// The environment the model was built with.
-    pub fn environment(&self) -> &Environment<T> {
-        &self.env
-    }
-
-    /// The constant mass matrix `M = M_RB + M_A` about the CO.
-    pub fn mass_matrix(&self) -> &Matrix6<T> {
-        &self.m
-    }
-
-    /// The rigid-body mass matrix `M_RB` about the CO.
-    pub fn rigid_body_mass_matrix(&self) -> &Matrix6<T> {
-        &self.m_rb
-    }
-
-    /// The added-mass matrix `M_A`.
-    pub fn added_mass_matrix(&self) -> &Matrix6<T> {
-        &self.m_a
-    }
-
-    /// The weight `W = m g = B` (N).
-    pub fn weight(&self) -> T {
-        self.weight
-    }
+    vessel_accessors!(inherent: environment, mass_matrix, rigid_body_mass_matrix, added_mass_matrix, weight);
 
     /// The four fins.
     pub fn fins(&self) -> &[Fin<T>; 4] {
@@ -382,16 +298,22 @@ impl<T: Real> Torpedo<T> {
         let u_g = (nu[0] * nu[0] + nu[1] * nu[1] + nu[2] * nu[2]).sqrt();
 
         // C_RB(ω) ν_r of the spheroid, as vectors (the matrix of `spheroid_rigid_body`).
-        let c_rb_nu = spheroid_coriolis_force(self.mass, &self.i_g, &self.r_bg, &omega, &nu_r);
-        let c_a = coriolis_force_without_munk(&self.m_a, &nu_r);
+        let c_rb_nu = spheroid_coriolis_force(
+            self.hull.mass,
+            &self.hull.i_g,
+            &self.hull.r_bg,
+            &omega,
+            &nu_r,
+        );
+        let c_a = coriolis_force_without_munk(&self.inertia.m_a, &nu_r);
         let fade = (-cst::<T>(3.0) * u_r).exp();
         let mut d = self.d_diag;
         d[0] *= fade;
         d[1] *= fade;
         let tau_ld = lift_drag_force_from_velocity(
-            self.diameter,
-            self.planform_area,
-            self.cd0,
+            self.hull.diameter,
+            self.hull.planform_area,
+            self.hull.cd0,
             nu_r[0],
             nu_r[2],
             u_r,
@@ -399,9 +321,9 @@ impl<T: Real> Torpedo<T> {
             &self.env,
         )?;
         let tau_cf = cross_flow_drag(
-            self.length,
-            self.diameter,
-            self.diameter,
+            self.hull.length,
+            self.hull.diameter,
+            self.hull.diameter,
             &nu_r,
             // Hoerner(D, D), computed once in the constructor.
             CrossFlowDragModel::Constant(self.cd_cross_flow),
@@ -412,11 +334,11 @@ impl<T: Real> Torpedo<T> {
             coriolis: c_rb_nu + c_a,
             damping: d.component_mul(&nu_r) - tau_ld - tau_cf,
             restoring: restoring_rotation(
-                self.weight,
-                self.weight,
+                self.hull.weight,
+                self.hull.weight,
                 &body.rotation,
-                &self.r_bg,
-                &self.r_bb,
+                &self.hull.r_bg,
+                &self.hull.r_bb,
             ),
             actuator: self.actuator_force(&delta, act[4], &nu_r, u_g),
             current_inertia: Vector6::zeros(),
@@ -507,12 +429,6 @@ impl<T: Real> Vessel<T> for Torpedo<T> {
         Some((crate::real::to_f64(lo), crate::real::to_f64(hi)))
     }
 
-    fn forces(&self, body: &Body<'_, T>, _u: &[T]) -> Result<Forces<T>> {
-        let mut f = self.terms(body)?;
-        f.current_inertia = self.m * body.nu_c_dot;
-        Ok(f)
-    }
-
     fn actuator_rates(&self, body: &Body<'_, T>, u: &[T], rates: &mut [T]) -> Result<()> {
         let act = body.actuators;
         for i in 0..4 {
@@ -522,54 +438,37 @@ impl<T: Real> Vessel<T> for Torpedo<T> {
         Ok(())
     }
 
-    /// `ν̇ = ν̇_c + M⁻¹ (τ + w − C − D − g)`, equal to the default from [`Vessel::forces`] to
-    /// rounding without forming `M ν̇_c`.
-    #[inline(always)]
-    fn acceleration(&self, body: &Body<'_, T>, _u: &[T], w: &Vector6<T>) -> Result<Vector6<T>> {
-        let f = self.terms(body)?;
-        let nu_dot = body.nu_c_dot + self.m_inv * f.net(w);
-        check_finite("nu_dot", nu_dot.iter())?;
-        Ok(nu_dot)
-    }
+    relative_velocity_terms!(|self, body, _u| self.terms(body)?);
 }
 
 vessel_forms!(Torpedo, SIGNATURE, inputs = 5, euler = 17, quaternion = 18);
 
-/// The torpedo on another scalar: `Torpedo::with_fins(fins, env)?.with_fin_servo(servo).with_shaft_dynamics(shaft)` with its four fins, fin servo and shaft lag cast ([`Fin`], [`FirstOrderLag`] implement [`Cast`](crate::model::Cast)). Everything else in a torpedo (hull, mass matrices, damping, propeller) is fixed by `with_fins` from the environment, so a cast to `f64` gives back `==` the torpedo (tested).
-impl<T: Real> crate::model::Cast for Torpedo<T> {
-    type On<S: Real> = Torpedo<S>;
-
-    fn cast<S: Real>(&self) -> Result<Torpedo<S>> {
+vessel_cast!(
+    /// The torpedo on another scalar: `Torpedo::with_fins(fins, env)?.with_fin_servo(servo).with_shaft_dynamics(shaft)` with its four fins, fin servo and shaft lag cast ([`Fin`], [`FirstOrderLag`] implement [`Cast`](crate::model::Cast)). Everything else in a torpedo (hull, mass matrices, damping, propeller) is fixed by `with_fins` from the environment, so a cast to `f64` gives back `==` the torpedo (tested).
+    Torpedo,
+    |self| {
         let f = self.fins();
         let fins = [f[0].cast()?, f[1].cast()?, f[2].cast()?, f[3].cast()?];
         Ok(Torpedo::with_fins(fins, self.environment().cast()?)?
             .with_fin_servo(self.fin_servo().cast()?)
             .with_shaft_dynamics(self.shaft_dynamics().cast()?))
     }
-
-    fn current(&self) -> Option<crate::environment::Current<f64>> {
-        crate::model::vessel_current(self)
-    }
-
-    fn cast_in_current<S: Real>(
-        &self,
-        current: crate::environment::Current<S>,
-    ) -> Result<Torpedo<S>> {
-        crate::model::vessel_cast_in_current(self, current)
-    }
-}
+);
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::coriolis;
+    use crate::error::Error;
     use crate::integrators::FixedStep;
-    use crate::kinematics::{euler, quaternion};
+    use crate::kinematics::euler;
     use crate::model::Model;
+    use crate::model::testing::{
+        VesselCase, check_input_signs, check_vessel_case, finite_f32_derivative,
+    };
     use crate::simulation::simulate;
     use approx::assert_relative_eq;
     use core::f64::consts::PI;
-    use nalgebra::UnitQuaternion;
 
     const RPM: f64 = 2.0 * PI / 60.0;
 
@@ -599,16 +498,6 @@ mod tests {
         ])
     }
 
-    fn to_quaternion_state(x: &SVector<f64, 17>) -> SVector<f64, 18> {
-        let q = UnitQuaternion::from_euler_angles(x[3], x[4], x[5]);
-        let mut xq = SVector::<f64, 18>::zeros();
-        xq.fixed_rows_mut::<3>(0).copy_from(&x.fixed_rows::<3>(0));
-        xq.fixed_rows_mut::<4>(3)
-            .copy_from(&quaternion::to_array(&q));
-        xq.fixed_rows_mut::<11>(7).copy_from(&x.fixed_rows::<11>(6));
-        xq
-    }
-
     #[test]
     fn zero_area_fins_are_typed_errors() {
         let ok = Fin::radial(0.00665, 0.5, 0.0, -0.8, 0.1, 0.0).unwrap();
@@ -628,73 +517,17 @@ mod tests {
     }
 
     #[test]
-    fn euler_and_quaternion_derivatives_agree() {
-        let env = Environment {
-            current: crate::Current {
-                speed: 0.3,
-                direction: 0.7,
-                vertical: 0.02,
-            },
-            ..Default::default()
-        };
-        let m = Torpedo::new(env).unwrap();
-        let x = state();
-        let u = SVector::<f64, 5>::from_column_slice(&[0.2, -0.2, 0.1, -0.1, 1000.0 * RPM]);
-        let fe = Model::<f64, 17, 5>::derivative(&m, 0.0, &x, &u).unwrap();
-        let fq = Model::<f64, 18, 5>::derivative(&m, 0.0, &to_quaternion_state(&x), &u).unwrap();
-        for i in 0..11 {
-            assert_relative_eq!(fe[6 + i], fq[7 + i], epsilon = 1e-12, max_relative = 1e-12);
-        }
-        for i in 0..3 {
-            assert_relative_eq!(fe[i], fq[i], epsilon = 1e-12);
-        }
-    }
-
-    #[test]
-    fn terms_satisfy_the_equations_of_motion_with_a_current() {
+    fn shared_vessel_checks_with_a_current() {
         let mut m = auv();
-        let current = crate::Current {
-            speed: 0.5,
-            direction: 2.0,
-            vertical: 0.05,
-        };
         let fin = 15f64.to_radians();
-        crate::model::testing::check_vessel::<_, 17, 18, 5>(
-            &mut m,
-            current,
-            1.5,
-            50,
-            |r| {
-                SVector::<f64, 5>::from_fn(|i, _| {
-                    if i < 4 {
-                        r.uniform(-1.2 * fin, 1.2 * fin)
-                    } else {
-                        r.uniform(-300.0, 1600.0) * RPM
-                    }
-                })
-            },
-            |r, a| {
-                for (i, v) in a.iter_mut().enumerate() {
-                    *v = if i < 4 {
-                        r.uniform(-fin, fin)
-                    } else {
-                        r.uniform(-200.0, 1525.0) * RPM
-                    };
-                }
-            },
-        );
-        // The views and the direct impls are one model.
-        let x = state();
+        let (f, n) = (1.2 * fin, RPM);
+        let inputs = [(-f, f), (-f, f), (-f, f), (-f, f), (-300.0 * n, 1600.0 * n)];
+        let actuators = vec![(-fin, fin); 4];
         let u = SVector::<f64, 5>::from_column_slice(&[0.2, -0.2, 0.1, -0.1, 1000.0 * RPM]);
-        assert_eq!(
-            m.euler().derivative(0.0, &x, &u).unwrap(),
-            Model::<f64, 17, 5>::derivative(&m, 0.0, &x, &u).unwrap()
-        );
-        let xq = to_quaternion_state(&x);
-        assert_eq!(
-            m.quaternion().derivative(0.0, &xq, &u).unwrap(),
-            Model::<f64, 18, 5>::derivative(&m, 0.0, &xq, &u).unwrap()
-        );
+        let case = VesselCase::new(1.5, state(), u, inputs)
+            .actuators([actuators, vec![(-200.0 * n, 1525.0 * n)]].concat())
+            .names(&STATE_NAMES_EULER, &STATE_NAMES_QUATERNION, &INPUT_NAMES);
+        check_vessel_case::<_, 17, 18, 5>(&mut m, &case);
     }
 
     #[test]
@@ -702,17 +535,6 @@ mod tests {
         use crate::model::Role;
         let m = auv();
         let sig = m.euler().signature();
-        let names: Vec<&str> = sig.states().map(|q| q.name).collect();
-        assert_eq!(names, STATE_NAMES_EULER);
-        let names: Vec<&str> = m
-            .quaternion()
-            .signature()
-            .states()
-            .map(|q| q.name)
-            .collect();
-        assert_eq!(names, STATE_NAMES_QUATERNION);
-        let inputs: Vec<&str> = sig.inputs.iter().map(|s| s.quantity.name).collect();
-        assert_eq!(inputs, INPUT_NAMES);
         assert_eq!(sig.state_index(Role::Shaft), Some(16));
         assert_eq!(sig.input_index(Role::SternPlane), Some(2));
         let (fmin, fmax) = m.fin_servo().limits();
@@ -730,29 +552,10 @@ mod tests {
         x0[2] = 5.0;
         x0[6] = 1.5;
         x0[16] = n0;
-        let rates = |i: usize, v: f64| {
-            let mut x = x0;
-            x[12 + i] = v;
-            let mut u = SVector::<f64, 5>::zeros();
-            u[4] = n0;
-            u[i] = v;
-            Model::<f64, 17, 5>::derivative(&m, 0.0, &x, &u).unwrap()
-        };
-        let base = rates(4, n0);
-        for (i, spec) in sig.inputs.iter().enumerate() {
-            let f = rates(i, if i < 4 { 0.1 } else { 1400.0 * RPM });
-            let effect = match spec.quantity.role {
-                Role::Rudder => f[11] - base[11],
-                Role::SternPlane => f[10] - base[10],
-                Role::Shaft => f[6] - base[6],
-                _ => unreachable!(),
-            };
-            assert!(
-                effect * f64::from(spec.sign) > 0.0,
-                "input {i}: effect {effect}, sign {}",
-                spec.sign
-            );
-        }
+        let mut u0 = SVector::<f64, 5>::zeros();
+        u0[4] = n0;
+        let steps = [(0, 0.1), (1, 0.1), (2, 0.1), (3, 0.1), (4, 1400.0 * RPM)];
+        check_input_signs(&m.euler(), &x0, &u0, &steps);
     }
 
     #[test]
@@ -826,11 +629,8 @@ mod tests {
     #[test]
     fn runs_in_f32() {
         let m = Torpedo::<f32>::new(Environment::default()).unwrap();
-        let mut x = SVector::<f32, 17>::zeros();
-        x[6] = 1.5;
-        x[16] = 100.0;
-        let f = Model::<f32, 17, 5>::derivative(&m, 0.0, &x, &SVector::repeat(0.1)).unwrap();
-        assert!(f.iter().all(|v| v.is_finite()));
+        let actuators = [0.0, 0.0, 0.0, 0.0, 100.0];
+        let f = finite_f32_derivative::<_, 17, 5>(&m, 1.5, &actuators, &SVector::repeat(0.1));
         assert!(f[6] > 0.0);
     }
 
