@@ -34,6 +34,7 @@
 //! * [`restoring`]: `g(η)` submerged and floating, `G`, metacentric heights (`gvect`, `Gmtrx`).
 //! * [`current`]: `ν_r = ν − ν_c`, `ν̇_c`.
 //! * [`environment`]: water, gravity, viscosity, depth, current — the only physical constants.
+//! * [`waves`]: wave spectra (MSS `waveSpectrum`), spreading, encounter frequency.
 //! * [`actuators`]: first-order lags, fins and rudders, propellers.
 //! * [`thrusters`]: thruster configuration matrices and allocation (`thrConfig`).
 //! * [`hydrodynamics`]: coefficients from geometry (spheroids, Hoerner cross-flow drag,
@@ -142,6 +143,7 @@ pub mod simulation;
 pub mod standard_models;
 pub mod thrusters;
 pub mod trim;
+pub mod waves;
 
 pub use environment::{Current, Environment};
 pub use error::{Error, Result};
