@@ -56,7 +56,7 @@ impl SpectrumKind {
 /// ```
 /// use marine_core::waves::Spectrum;
 /// // JONSWAP, H_s = 3 m, ω₀ = 0.7 rad/s, γ = 3.3 (MSS waveSpectrum(7, [3 0.7 3.3], w)).
-/// let s = Spectrum::jonswap(3.0, 0.7, 3.3).unwrap();
+/// let s = Spectrum::<f64>::jonswap(3.0, 0.7, 3.3).unwrap();
 /// let hs = s.significant_height().unwrap();
 /// assert!((hs / 3.0 - 1.0).abs() < 0.01); // DNV's normalisation is an approximation
 /// assert!(s.density(0.7).unwrap() > s.density(0.6).unwrap());
