@@ -27,6 +27,7 @@ def _owners() -> dict[str, list[str]]:
 def test_the_submodules_are_msss_folders() -> None:
     assert SUBMODULES == [
         "auv",
+        "environment",
         "gnc",
         "hydro",
         "hydrodynamics",

@@ -27,6 +27,7 @@ mod simulation;
 mod thrusters;
 mod trim;
 mod unit_checks;
+mod waves; // issue 15 item 1: wave spectra, spreading, encounter
 
 /// The native module.
 #[pymodule]
@@ -49,5 +50,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     identification::register(m)?;
     trim::register(m)?;
     geodetic::register(m)?; // issue 14a
+    waves::register(m)?; // issue 15 item 1
     Ok(())
 }

@@ -29,7 +29,12 @@ submodule that holds it:
   :mod:`~marine_dynamics.mss.modeling` and :mod:`~marine_dynamics.mss.hydrodynamics`.
 * ``LIBRARY/maneuvering`` (:mod:`~marine_dynamics.mss.maneuvering`): ``turncircle``, ``zigzag``,
   ``pullout``; not ``zigzag6dof`` and ``animateShip``.
-* ``LIBRARY/environment``, ``LIBRARY/motionSickness``, ``LIBRARY/signalFilters``: not covered.
+* ``LIBRARY/environment`` (:mod:`~marine_dynamics.mss.environment`): ``waveSpectrum`` (all
+  eight types), ``torsetSpectrum``, ``waveDirectionalSpectrum``, ``hs2vw``, ``vw2hs``,
+  ``encounter`` (over :mod:`marine_dynamics.waves`); not the wind loads (``isherwood72``,
+  ``blendermann94``) nor the RAO functions (``waveForceRAO``, ``waveMotionRAO``,
+  ``spheroidRAO``, ``waveresponse345``).
+* ``LIBRARY/motionSickness``, ``LIBRARY/signalFilters``: not covered.
 * ``HYDRO`` (:mod:`~marine_dynamics.mss.hydro`): ``Hoerner``, ``cylinderDrag``; not the WAMIT/ShipX
   processing (``wamit2vessel``, ``veres2vessel``, ``vessel2ss``, ``DPperiods``, ``shipPeriods``, the
   plots).
@@ -110,6 +115,14 @@ speeds as input.
 from __future__ import annotations
 
 from .auv import DSRV, npsauv, remus100
+from .environment import (
+    encounter,
+    hs2vw,
+    torsetSpectrum,
+    vw2hs,
+    waveDirectionalSpectrum,
+    waveSpectrum,
+)
 from .gnc import allocPseudoinverse, sat, satlim
 from .hydro import Hoerner, cylinderDrag
 from .hydrodynamics import (
@@ -188,6 +201,7 @@ __all__ = [
     "crossFlowDrag",
     "cylinderDrag",
     "ecef2llh",
+    "encounter",
     "euler2",
     "euler2q",
     "eulerang",
@@ -197,6 +211,7 @@ __all__ = [
     "frigate",
     "gRvect",
     "gvect",
+    "hs2vw",
     "imlay61",
     "llh2ecef",
     "llh2flat",
@@ -224,10 +239,14 @@ __all__ = [
     "supply",
     "tanker",
     "thrConfig",
+    "torsetSpectrum",
     "turncircle",
     "vesselPeriods",
     "vex",
+    "vw2hs",
     "wageningen",
+    "waveDirectionalSpectrum",
+    "waveSpectrum",
     "zeefakkel",
     "zigzag",
 ]

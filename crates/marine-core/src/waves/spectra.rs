@@ -68,7 +68,8 @@ pub struct Spectrum<T: Real = f64> {
     omega_0: T,
 }
 
-fn positive<T: Real>(name: &'static str, v: T) -> Result<T> {
+/// `v` if finite and `> 0`, else [`Error::NonFinite`] / [`Error::OutOfRange`] naming `name`.
+pub(super) fn positive<T: Real>(name: &'static str, v: T) -> Result<T> {
     if !v.is_finite() {
         return Err(Error::NonFinite { name });
     }
@@ -166,7 +167,7 @@ impl<T: Real> Spectrum<T> {
 
     /// ITTC-modified Pierson–Moskowitz from `H_s` (m) and the mean period `T₁ = 2π m₀/m₁` (s)
     /// (MSS type 4): `A = 173 H_s²/T₁⁴`, `B = 691/T₁⁴` (Lloyd 1998; Fossen 2021, §10.2.1). With
-    /// these constants `m₀ = H_s²/15.977` and the moments give back `T₁ · 0.99994`.
+    /// these constants `m₀ = H_s²/15.977` and the moments give back `T₁ · 1.00007`.
     ///
     /// # Errors
     /// [`Error::NonFinite`] / [`Error::OutOfRange`] naming `"Hs"` or `"T1"`.

@@ -2,10 +2,10 @@
 
 use crate::error::{Error, Result};
 use crate::math::ssa;
-use crate::real::{Real, cst, to_f64};
+use crate::real::{Real, cst};
 
 use super::special::gamma_ratio;
-use super::spectra::Spectrum;
+use super::spectra::{Spectrum, positive};
 
 /// A directional spreading function `D(μ)` (1/rad), normalised so that `∫ D(μ) dμ = 1` over
 /// the directions where it is non-zero; `μ` (rad) is measured from the main direction `μ₀`.
@@ -47,27 +47,13 @@ pub enum SpreadingKind {
     Cos2s,
 }
 
-fn positive_exponent<T: Real>(name: &'static str, v: T) -> Result<T> {
-    if !v.is_finite() {
-        return Err(Error::NonFinite { name });
-    }
-    if v <= T::zero() {
-        return Err(Error::OutOfRange {
-            name,
-            value: to_f64(v),
-            expected: "> 0",
-        });
-    }
-    Ok(v)
-}
-
 impl<T: Real> Spreading<T> {
     /// `D(μ) = Γ(n/2 + 1)/(√π Γ(n/2 + ½)) cosⁿ μ`, `|μ| ≤ π/2`, for `n > 0`.
     ///
     /// # Errors
     /// [`Error::NonFinite`] / [`Error::OutOfRange`] (`"n"`).
     pub fn cos_n(n: T) -> Result<Self> {
-        let n = positive_exponent("n", n)?;
+        let n = positive("n", n)?;
         let half = n / cst(2.0);
         let norm = gamma_ratio(half + T::one(), half + cst(0.5)) / T::pi().sqrt();
         Ok(Self {
@@ -82,7 +68,7 @@ impl<T: Real> Spreading<T> {
     /// # Errors
     /// [`Error::NonFinite`] / [`Error::OutOfRange`] (`"s"`).
     pub fn cos_2s(s: T) -> Result<Self> {
-        let s = positive_exponent("s", s)?;
+        let s = positive("s", s)?;
         let norm = gamma_ratio(s + T::one(), s + cst(0.5)) / (cst::<T>(2.0) * T::pi().sqrt());
         Ok(Self {
             kind: SpreadingKind::Cos2s,

@@ -1,0 +1,131 @@
+"""Ocean waves: spectra, directional spreading, wind <-> wave height, encounter frequency.
+
+Rust ``marine_core::waves`` (Fossen 2021, *Handbook of Marine Craft Hydrodynamics and Motion
+Control*, ch. 10; MSS ``LIBRARY/environment``). Units: frequencies ``omega`` in rad/s, spectra
+one-sided in m^2 s (``integral of S d omega = m0``, the elevation variance in m^2), heights in m,
+periods in s, angles in rad, speeds in m/s, ``gravity`` in m/s^2 (default 9.81, MSS's value and
+the ``Environment`` default).
+
+* :class:`WaveSpectrum`: the eight spectra of MSS ``waveSpectrum``, from the static
+  constructors ``bretschneider(A, B)``, ``pierson_moskowitz(wind_speed_20)``,
+  ``ittc_modal(hs, t0)``, ``ittc_mean(hs, t1)``, ``ittc_zero_crossing(hs, tz)``,
+  ``jonswap_fetch(wind_speed_10, fetch)``, ``jonswap(hs, omega0, gamma=3.3)`` (DNV's
+  normalisation ``1 - 0.287 ln gamma``), ``jonswap_dnv(hs, omega0)`` (DNV's gamma),
+  ``torsethaugen(hs, omega0)``, ``from_mss(spectrum_type, parameters)``. ``density(omega)``
+  evaluates ``S(omega)`` on an array of any shape (the loop runs in Rust); ``moment(k)``,
+  ``significant_height()`` (``4 sqrt(m0)``), ``mean_period()`` (``2 pi m0/m1``),
+  ``zero_crossing_period()`` (``2 pi sqrt(m0/m2)``), ``peak_frequency``, ``peak_period``.
+* :func:`spreading`, :func:`directional_density`: ``cos^n`` and ``cos-2s`` spreading ``D(mu)``
+  with ``integral D d mu = 1`` and ``S(omega, mu) = S(omega) D(mu - mu0)``.
+* :func:`encounter_frequency`, :func:`wave_frequencies`: ``omega_e = omega - omega^2 U cos(chi)/g``
+  (``chi = 0`` following seas, ``pi`` head seas) and its multi-valued inverse.
+* :func:`significant_height_from_wind`, :func:`wind_speed_from_significant_height`:
+  ``H_s = 0.21 V^2 / g`` (MSS ``vw2hs``, ``hs2vw``).
+* :func:`dnv_peak_enhancement`: DNV-RP-C205's JONSWAP ``gamma(H_s, omega0)``.
+
+A frequency of 0 gives ``S = 0`` (the limit); a negative or non-finite one raises
+:class:`~marine_dynamics.MarineError` naming the argument and the index (``omega[3]: w must be
+>= 0, got -1``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import _native
+from ._native import WaveSpectrum
+from ._types import ArrayLike, FloatArray
+
+__all__ = [
+    "WaveSpectrum",
+    "directional_density",
+    "dnv_peak_enhancement",
+    "encounter_frequency",
+    "significant_height_from_wind",
+    "spreading",
+    "wave_frequencies",
+    "wind_speed_from_significant_height",
+]
+
+
+def spreading(mu: ArrayLike, kind: str = "cos_n", exponent: float = 2.0) -> FloatArray:
+    """The directional spreading function ``D(mu)`` (1/rad), ``integral D d mu = 1``.
+
+    ``kind = "cos_n"``: ``D = Gamma(n/2 + 1) / (sqrt(pi) Gamma(n/2 + 1/2)) cos^n(mu)`` for
+    ``|mu| <= pi/2``, 0 otherwise (DNV-RP-C205 3.5.8.4; MSS ``waveDirectionalSpectrum`` uses
+    ``n = 2``, ``D = (2/pi) cos^2 mu``). ``kind = "cos_2s"``:
+    ``D = Gamma(s + 1) / (2 sqrt(pi) Gamma(s + 1/2)) cos^(2s)(mu/2)`` for ``|mu| <= pi``
+    (Longuet-Higgins et al. 1963). ``mu`` (rad, any shape) is the angle from the main
+    direction; the result has its shape.
+    """
+    return _native.spreading_density(kind, exponent, mu)
+
+
+def directional_density(
+    spectrum: WaveSpectrum,
+    omega: ArrayLike,
+    mu: ArrayLike,
+    mu0: float = 0.0,
+    kind: str = "cos_n",
+    exponent: float = 2.0,
+) -> FloatArray:
+    """The directional spectrum ``S(omega, mu) = S(omega) D(mu - mu0)`` (m^2 s / rad).
+
+    ``omega`` (rad/s) and ``mu`` (rad) are 1-D; the result has shape
+    ``(len(omega), len(mu))`` (MSS ``S_M``: frequencies x directions). ``mu0`` (rad) is the
+    main direction; ``kind`` and ``exponent`` as in :func:`spreading`.
+    """
+    w = np.asarray(omega, dtype=np.float64).reshape(-1)
+    m = np.asarray(mu, dtype=np.float64).reshape(-1)
+    if not np.isfinite(mu0):
+        raise _native.MarineError(f"mu0 must be finite, got {mu0}")
+    s = spectrum.density(w)
+    d = spreading(m - mu0, kind, exponent)
+    return np.outer(s, d)
+
+
+def encounter_frequency(
+    omega: ArrayLike, speed: float, chi: float, gravity: float = 9.81
+) -> FloatArray:
+    """The encounter frequency ``omega_e = omega - omega^2 U cos(chi) / g`` (rad/s).
+
+    ``omega >= 0`` (rad/s, any shape), ``speed`` U (m/s), ``chi`` (rad) the angle between the
+    heading and the direction the waves travel: 0 following seas, pi head seas (MSS
+    ``encounter``). Signed as in MSS: in following seas it is zero at ``omega = g/(U cos chi)``
+    and negative beyond (the vessel overtakes the waves); the frequency seen on board is
+    ``|omega_e|``, and :func:`wave_frequencies` inverts it.
+    """
+    return _native.encounter_frequency(omega, speed, chi, gravity)
+
+
+def wave_frequencies(omega_e: float, speed: float, chi: float, gravity: float = 9.81) -> FloatArray:
+    """Every wave frequency ``omega > 0`` (rad/s, ascending, 1 to 3 of them) seen at ``|omega_e|``.
+
+    The roots of ``omega - a omega^2 = +-omega_e``, ``a = U cos(chi)/g``: one in head and beam
+    seas; in following seas three while ``omega_e < 1/(4a)`` (the last one overtaken), else one.
+    """
+    return _native.wave_frequencies(omega_e, speed, chi, gravity)
+
+
+def significant_height_from_wind(wind_speed: ArrayLike, gravity: float = 9.81) -> FloatArray:
+    """``H_s = 0.21 V^2 / g`` (m) of a fully developed sea, wind speed ``V >= 0`` (m/s).
+
+    MSS ``vw2hs``; ``wind_speed`` of any shape.
+    """
+    return _native.significant_height_from_wind(wind_speed, gravity)
+
+
+def wind_speed_from_significant_height(hs: ArrayLike, gravity: float = 9.81) -> FloatArray:
+    """``V = sqrt(g H_s / 0.21)`` (m/s), the inverse of :func:`significant_height_from_wind`.
+
+    MSS ``hs2vw``; ``hs`` (m) of any shape.
+    """
+    return _native.wind_speed_from_significant_height(hs, gravity)
+
+
+def dnv_peak_enhancement(hs: float, omega0: float) -> float:
+    """DNV-RP-C205's JONSWAP peak enhancement, ``kappa = 2 pi / (omega0 sqrt(H_s))`` (s/sqrt(m)).
+
+    ``gamma = 5`` for ``kappa <= 3.6``, ``exp(5.75 - 1.15 kappa)`` up to 5, then 1.
+    """
+    return _native.dnv_peak_enhancement(hs, omega0)
