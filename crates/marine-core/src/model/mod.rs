@@ -71,8 +71,8 @@ pub use planar::{horizontal_force, planar_position_rate};
 pub use signature::{
     EULER_STATES, FORCE_INPUTS, InputSpec, QUATERNION_STATES, Quantity, Role, Signature,
 };
-pub(crate) use vessel::{Inertia, current_in_body};
 pub use vessel::{Body, Forces, TimeVaryingCurrent, Vessel, VesselSignature, replace_current};
+pub(crate) use vessel::{Inertia, current_in_body};
 
 use nalgebra::{SVector, Vector6};
 
