@@ -530,8 +530,15 @@ class Model:
     pickles exactly (``pickle.loads(pickle.dumps(m))`` has the same ``repr`` and derivative).
     """
 
-    def derivative(self, x: ArrayLike, u: ArrayLike, t: float = 0.0) -> _F:
-        """``x_dot = f(t, x, u)``; the attitude form is picked by ``len(x)``; every value finite.
+    def derivative(
+        self, x: ArrayLike, u: ArrayLike, t: float = 0.0, w: ArrayLike | None = None
+    ) -> _F:
+        """``x_dot = f(t, x, u, w)``; the attitude form is picked by ``len(x)``; every value finite.
+
+        ``w = [X, Y, Z, K, M, N]`` (N, N m, in ``{b}`` about the CO; ``None`` for none) is an
+        external generalised force (waves, a tether, contact): ``M nu_dot + C + D + g = tau + w``.
+        A model without the degree of freedom a component acts on refuses it (``MarineError``
+        naming ``w``, e.g. a heave force on a surge-sway-yaw ship).
 
         A shaft command above ``unit_checks.SHAFT_FACTOR`` times its limit is reported
         (:class:`MarineWarning` by default, see :mod:`marine_dynamics.unit_checks`)."""
@@ -618,12 +625,12 @@ class Remus100(Model):
         current_direction: float = 0.0,
         current_vertical: float = 0.0,
     ) -> Remus100: ...
-    def speed(self, x: ArrayLike) -> float:
-        """``U = |[u, v, w]|`` (m/s) of a 12- or 13-state ``x``."""
-    def mass_matrix(self) -> _F:
-        """``M = M_RB + M_A``, shape (6, 6)."""
     def saturate(self, u: ArrayLike) -> _F:
         """``u`` clipped to the input limits, shape (3,)."""
+    def speed(self, x: ArrayLike) -> float:
+        """The speed ``U = |[u, v, w]|`` (m/s) of a 12- or 13-state ``x``."""
+    def mass_matrix(self) -> _F:
+        """``M = M_RB + M_A``, shape (6, 6)."""
     @property
     def input_limits(self) -> tuple[float, float]:
         """``(delta_max, n_max)`` (rad, rad/s)."""
@@ -631,7 +638,8 @@ class Remus100(Model):
     def weight(self) -> float:
         """``W = B`` (N)."""
     @property
-    def kinematic_viscosity(self) -> float: ...
+    def kinematic_viscosity(self) -> float:
+        """``ν`` (m²/s) of the environment."""
 
 # Remus100Prestero: euler (12 states, 3 inputs), quaternion (13 states, 3 inputs)
 @final
@@ -646,12 +654,15 @@ class Remus100Prestero(Model):
         current_vertical: float = 0.0,
         coefficients: str = "adjusted",
     ) -> Remus100Prestero: ...
-    def speed(self, x: ArrayLike) -> float: ...
     def straight_running_speed(self, thrust: float) -> float:
         """``sqrt(thrust / -X_uu)`` (m/s)."""
-    def mass_matrix(self) -> _F: ...
+    def speed(self, x: ArrayLike) -> float:
+        """The speed ``U = |[u, v, w]|`` (m/s) of a 12- or 13-state ``x``."""
+    def mass_matrix(self) -> _F:
+        """``M = M_RB + M_A``, shape (6, 6)."""
     @property
-    def mass_weight_buoyancy(self) -> tuple[float, float, float]: ...
+    def mass_weight_buoyancy(self) -> tuple[float, float, float]:
+        """``(m, W, B)`` in kg, N, N."""
 
 # NpsAuv: euler (17 states, 5 inputs), quaternion (18 states, 5 inputs)
 @final
@@ -666,10 +677,6 @@ class NpsAuv(Model):
         current_direction: float = 0.0,
         current_vertical: float = 0.0,
     ) -> NpsAuv: ...
-    def speed(self, x: ArrayLike) -> float:
-        """``U = |[u, v, w]|`` (m/s)."""
-    def mass_matrix(self) -> _F:
-        """``M = M_RB + M_A``, shape (6, 6)."""
     def pitch_yaw_input_matrix(self) -> _F:
         """MSS's ``B_delta``, shape (2, 4)."""
     def saturate(self, delta: ArrayLike) -> _F:
@@ -677,9 +684,13 @@ class NpsAuv(Model):
     @property
     def actuator_limits(self) -> _F:
         """``[20 deg x 4 (rad), 1500 rpm (rad/s)]``."""
+    def speed(self, x: ArrayLike) -> float:
+        """The speed ``U = |[u, v, w]|`` (m/s) of a 17- or 18-state ``x``."""
+    def mass_matrix(self) -> _F:
+        """``M = M_RB + M_A``, shape (6, 6)."""
     @property
     def actuator_time_constant(self) -> float:
-        """0.1 s."""
+        """The actuator time constant, 0.1 s."""
 
 # Torpedo: euler (17 states, 5 inputs), quaternion (18 states, 5 inputs)
 @final
@@ -698,19 +709,19 @@ class Torpedo(Model):
         fin_limit: float | None = None,
         shaft_time_constant: float = 0.1,
     ) -> Torpedo: ...
-    def speed(self, x: ArrayLike) -> float:
-        """``U = |[u, v, w]|`` (m/s) of a 17- or 18-state ``x``."""
-    def mass_matrix(self) -> _F:
-        """``M = M_RB + M_A``, shape (6, 6)."""
     @property
     def fins(self) -> _F:
         """Shape (4, 7): ``[area, cl_delta, drag_factor, x, y, z, roll_angle]`` per fin."""
+    def speed(self, x: ArrayLike) -> float:
+        """The speed over ground ``U = |[u, v, w]|`` (m/s) of a 17- or 18-state ``x``."""
+    def mass_matrix(self) -> _F:
+        """``M = M_RB + M_A``, shape (6, 6)."""
     @property
     def fin_servo(self) -> tuple[float, float]:
-        """``(time_constant, limit)`` (s, rad)."""
+        """``(time_constant, limit)`` of the fin servos (s, rad)."""
     @property
     def shaft_dynamics(self) -> tuple[float, float]:
-        """``(time_constant, n_max)`` (s, rad/s)."""
+        """``(time_constant, n_max)`` of the shaft dynamics (s, rad/s)."""
     @property
     def weight(self) -> float:
         """``W = B`` (N)."""
@@ -731,23 +742,25 @@ class Otter(Model):
         current_vertical: float = 0.0,
         propeller_time_constant: float = 0.1,
     ) -> Otter: ...
+    def input_matrix(self) -> _F:
+        """MSS's ``B_prop``, shape (2, 2)."""
+    @property
+    def payload_position(self) -> _F: ...
     def speed(self, x: ArrayLike) -> float:
-        """``U = |[u, v, w]|`` (m/s) of a 14- or 15-state ``x``."""
+        """The speed ``U = |[u, v, w]|`` (m/s) of a 14- or 15-state ``x``."""
     def mass_matrix(self) -> _F:
         """``M = M_RB + M_A``, shape (6, 6)."""
     def restoring_matrix(self) -> _F:
         """The linear restoring matrix ``G``, shape (6, 6)."""
-    def input_matrix(self) -> _F:
-        """MSS's ``B_prop``, shape (2, 2)."""
     @property
     def propeller_limits(self) -> tuple[float, float]:
         """``(n_min, n_max)`` (rad/s)."""
     @property
-    def propeller_time_constant(self) -> float: ...
+    def propeller_time_constant(self) -> float:
+        """The propeller time constant (s)."""
     @property
-    def payload_mass(self) -> float: ...
-    @property
-    def payload_position(self) -> _F: ...
+    def payload_mass(self) -> float:
+        """The payload mass (kg)."""
     @property
     def draft(self) -> float:
         """Draft ``T`` (m)."""
@@ -782,10 +795,13 @@ class Osv(Model):
         thruster_x: ArrayLike | None = None,
         thruster_y: ArrayLike | None = None,
     ) -> Osv: ...
-    def speed(self, x: ArrayLike) -> float:
-        """``U = sqrt(u^2 + v^2)`` (m/s)."""
     def thrust(self, u: ArrayLike) -> _F:
         """``[X, Y, 0, 0, 0, N]`` (N, N m), shape (6,)."""
+    @property
+    def thruster_coefficients(self) -> _F:
+        """``K_i = T_max,i / n_max,i^2``, shape (4,)."""
+    def speed(self, x: ArrayLike) -> float:
+        """``U = sqrt(u^2 + v^2)`` (m/s)."""
     def mass_matrix(self) -> _F:
         """``M = M_RB + M_A``, shape (6, 6)."""
     def damping_matrix(self) -> _F:
@@ -793,13 +809,11 @@ class Osv(Model):
     def restoring_matrix(self) -> _F:
         """``G``, shape (6, 6)."""
     @property
-    def mass(self) -> float: ...
+    def mass(self) -> float:
+        """The mass ``m`` (kg)."""
     @property
     def metacentric_heights(self) -> tuple[float, float]:
         """``(GM_T, GM_L)`` (m)."""
-    @property
-    def thruster_coefficients(self) -> _F:
-        """``K_i = T_max,i / n_max,i^2``, shape (4,)."""
 
 # Semisub: euler (12 states, 6 inputs), quaternion (13 states, 6 inputs)
 @final
@@ -814,6 +828,14 @@ class Semisub(Model):
         current_speed: float = 0.0,
         current_direction: float = 0.0,
     ) -> Semisub: ...
+    def centers(self) -> tuple[_F, _F]:
+        """``(r_cg, r_cb)`` (m), shapes (3,)."""
+    def metacentric_heights(self) -> tuple[float, float]:
+        """``[GM_T, GM_L]`` (m)."""
+    def natural_periods(self) -> tuple[float, float, float]:
+        """MSS's periods ``(T_heave, T_roll, T_pitch)`` (s)."""
+    def coupled_natural_periods(self) -> tuple[float, float, float]:
+        """Undamped coupled periods ``(T_heave, T_roll, T_pitch)`` (s)."""
     def mass_matrix(self) -> _F:
         """``M = M_RB + M_A``, shape (6, 6)."""
     def rigid_body_mass_matrix(self) -> _F:
@@ -824,16 +846,9 @@ class Semisub(Model):
         """``D``, shape (6, 6)."""
     def restoring_matrix(self) -> _F:
         """``G``, shape (6, 6)."""
-    def centers(self) -> tuple[_F, _F]:
-        """``(r_cg, r_cb)`` (m), shapes (3,)."""
-    def metacentric_heights(self) -> tuple[float, float]:
-        """``[GM_T, GM_L]`` (m)."""
-    def natural_periods(self) -> tuple[float, float, float]:
-        """MSS's periods ``(T_heave, T_roll, T_pitch)`` (s)."""
-    def coupled_natural_periods(self) -> tuple[float, float, float]:
-        """Undamped coupled periods ``(T_heave, T_roll, T_pitch)`` (s)."""
     @property
-    def displaced_volume(self) -> float: ...
+    def displaced_volume(self) -> float:
+        """The displaced volume ``∇`` (m³)."""
 
 # Craft: euler (12 states, 6 inputs), quaternion (13 states, 6 inputs)
 @final
@@ -881,8 +896,11 @@ class Craft(Model):
         """``1/2 nu^T M nu`` (J)."""
     def acceleration(self, eta: ArrayLike, nu: ArrayLike, tau: ArrayLike) -> _F:
         """``nu_dot`` (m/s^2, rad/s^2) under the total generalised force ``tau``, with current."""
-    def derivative(self, x: ArrayLike, tau: ArrayLike, t: float = 0.0) -> _F:
-        """``x_dot`` for ``x = [eta; nu]``, shape (12,) (Euler) or (13,) (quaternion)."""
+    def derivative(
+        self, x: ArrayLike, tau: ArrayLike, t: float = 0.0, w: ArrayLike | None = None
+    ) -> _F:
+        """``x_dot`` for ``x = [eta; nu]``, shape (12,) (Euler) or (13,) (quaternion), under
+        ``tau + w``."""
 
 # Dsrv: euler (5 states, 1 inputs)
 @final
@@ -893,31 +911,38 @@ class Dsrv(Model):
     def speed(self, x: ArrayLike) -> float:
         """``U = sqrt(U0^2 + w^2)`` (m/s)."""
     def mass_matrix(self) -> _F:
-        """The 2x2 mass matrix (non-dimensional)."""
+        """The 2x2 mass matrix (non-dimensional, as MSS)."""
     @property
-    def cruise_speed(self) -> float: ...
+    def cruise_speed(self) -> float:
+        """The cruise speed ``U0`` (m/s)."""
     @property
     def input_limit(self) -> float:
-        """30 deg (rad)."""
+        """The stern-plane limit, 30 deg (rad)."""
 
 # Supply: euler (6 states, 3 inputs)
 @final
 class Supply(Model):
     """The supply vessel DP model (see ``marine_dynamics.models.supply``); pickles."""
 
-    def __new__(cls, current_speed: float = 0.0, current_direction: float = 0.0) -> Supply: ...
+    def __new__(
+        cls,
+        current_speed: float = 0.0,
+        current_direction: float = 0.0,
+    ) -> Supply: ...
+    def linear_system(self, psi: float) -> tuple[_F, _F]:
+        """``(A, B)`` of ``x_dot = A(psi) x + B tau``, shapes (6, 6) and (6, 3)."""
     def speed(self, x: ArrayLike) -> float:
         """``U = sqrt(u^2 + v^2)`` (m/s)."""
     def mass_matrix(self) -> _F:
         """The mass matrix ``M``, shape (3, 3)."""
     def damping_matrix(self) -> _F:
         """The damping matrix ``D``, shape (3, 3)."""
-    def linear_system(self, psi: float) -> tuple[_F, _F]:
-        """``(A, B)`` of ``x_dot = A(psi) x + B tau``, shapes (6, 6) and (6, 3)."""
     @property
-    def length(self) -> float: ...
+    def length(self) -> float:
+        """The length ``L`` (m)."""
     @property
-    def mass(self) -> float: ...
+    def mass(self) -> float:
+        """The mass ``m`` (kg)."""
 
 # SupplyPropelled: euler (12 states, 6 inputs)
 @final
@@ -925,16 +950,18 @@ class SupplyPropelled(Model):
     """The supply vessel with six propellers (see ``marine_dynamics.models.supply_propelled``)."""
 
     def __new__(
-        cls, current_speed: float = 0.0, current_direction: float = 0.0
+        cls,
+        current_speed: float = 0.0,
+        current_direction: float = 0.0,
     ) -> SupplyPropelled: ...
     def thrust(self, n: ArrayLike) -> _F:
         """``tau = B K (n |n|)`` (N, N, N m) for shaft speeds ``n`` (rad/s)."""
-    def thrust_matrix(self) -> _F:
-        """``B K``, shape (3, 6)."""
     @property
     def shaft_limits(self) -> _F: ...
     @property
     def vessel(self) -> Supply: ...
+    def thrust_matrix(self) -> _F:
+        """``B K``, shape (3, 6)."""
 
 # Clarke83: euler (6 states, 2 inputs)
 @final
@@ -955,18 +982,20 @@ class Clarke83(Model):
         rudder_x: float | None = None,
         water_density: float | None = None,
     ) -> Clarke83: ...
-    def speed(self, x: ArrayLike) -> float:
-        """``U = sqrt(u^2 + v^2)`` (m/s)."""
-    def mass_matrix(self) -> _F:
-        """The mass matrix ``M``, shape (3, 3)."""
     def damping_matrix(self, speed: float) -> _F:
         """``N(U)`` at the speed ``U`` (m/s), shape (3, 3)."""
     def rudder_force(self, speed: float, delta: float) -> _F:
         """The rudder force ``[0, Y, N]`` (N, N m) at speed ``U`` (m/s) and rudder angle (rad)."""
+    def speed(self, x: ArrayLike) -> float:
+        """``U = sqrt(u^2 + v^2)`` (m/s)."""
+    def mass_matrix(self) -> _F:
+        """The mass matrix ``M``, shape (3, 3)."""
     @property
-    def length(self) -> float: ...
+    def length(self) -> float:
+        """The length ``L`` (m)."""
     @property
-    def mass(self) -> float: ...
+    def mass(self) -> float:
+        """The mass ``m`` (kg)."""
 
 # Mariner: euler (7 states, 1 inputs)
 @final
@@ -979,36 +1008,49 @@ class Mariner(Model):
     def mass_matrix_prime(self) -> _F:
         """The non-dimensional mass matrix, shape (3, 3)."""
     @property
-    def nominal_speed(self) -> float: ...
+    def nominal_speed(self) -> float:
+        """The nominal speed ``U0`` (m/s)."""
     @property
-    def length(self) -> float: ...
+    def length(self) -> float:
+        """The length ``L`` (m)."""
     @property
-    def max_rudder_angle(self) -> float: ...
+    def max_rudder_angle(self) -> float:
+        """The rudder limit (rad)."""
     @property
-    def max_rudder_rate(self) -> float: ...
+    def max_rudder_rate(self) -> float:
+        """The rudder rate limit (rad/s)."""
     @property
-    def rudder_time_constant(self) -> float: ...
+    def rudder_time_constant(self) -> float:
+        """The rudder servo time constant (s)."""
 
 # Container: euler (10 states, 2 inputs)
 @final
 class Container(Model):
     """The Son & Nomoto container ship (see ``marine_dynamics.models.container``); pickles."""
 
-    def __new__(cls, gravity: float | None = None) -> Container: ...
+    def __new__(
+        cls,
+        gravity: float | None = None,
+    ) -> Container: ...
     def speed(self, x: ArrayLike) -> float:
         """``U = sqrt(u^2 + v^2)`` (m/s)."""
     def mass_matrix_prime(self) -> _F:
         """The non-dimensional sway-roll-yaw mass matrix, shape (3, 3)."""
     @property
-    def gravity(self) -> float: ...
+    def gravity(self) -> float:
+        """The gravity ``g`` (m/s²)."""
     @property
-    def length(self) -> float: ...
+    def length(self) -> float:
+        """The length ``L`` (m)."""
     @property
-    def max_rudder_angle(self) -> float: ...
+    def max_rudder_angle(self) -> float:
+        """The rudder limit (rad)."""
     @property
-    def max_rudder_rate(self) -> float: ...
+    def max_rudder_rate(self) -> float:
+        """The rudder rate limit (rad/s)."""
     @property
-    def max_shaft_speed(self) -> float: ...
+    def max_shaft_speed(self) -> float:
+        """The shaft-speed limit (rad/s)."""
 
 # LinearContainer: euler (9 states, 1 inputs)
 @final
@@ -1023,11 +1065,14 @@ class LinearContainer(Model):
     def prime_matrices(self) -> tuple[_F, _F, _F, _F]:
         """``(M', N', G', b')`` of MSS Lcontainer."""
     @property
-    def nominal_speed(self) -> float: ...
+    def nominal_speed(self) -> float:
+        """The nominal speed ``U0`` (m/s)."""
     @property
-    def max_rudder_angle(self) -> float: ...
+    def max_rudder_angle(self) -> float:
+        """The rudder limit (rad)."""
     @property
-    def max_rudder_rate(self) -> float: ...
+    def max_rudder_rate(self) -> float:
+        """The rudder rate limit (rad/s)."""
 
 # Tanker: euler (8 states, 2 inputs)
 @final
@@ -1038,20 +1083,26 @@ class Tanker(Model):
     def speed(self, x: ArrayLike) -> float:
         """``U = sqrt(u^2 + v^2)`` (m/s)."""
     @property
-    def water_depth(self) -> float: ...
+    def water_depth(self) -> float:
+        """The water depth ``h`` (m; ``inf`` for deep water)."""
     @property
     def depth_parameter(self) -> float:
         """``z = T / (h - T)`` (0 in deep water)."""
     @property
-    def length(self) -> float: ...
+    def length(self) -> float:
+        """The length ``L`` (m)."""
     @property
-    def draft(self) -> float: ...
+    def draft(self) -> float:
+        """The draft ``T`` (m)."""
     @property
-    def max_rudder_angle(self) -> float: ...
+    def max_rudder_angle(self) -> float:
+        """The rudder limit (rad)."""
     @property
-    def max_rudder_rate(self) -> float: ...
+    def max_rudder_rate(self) -> float:
+        """The rudder rate limit (rad/s)."""
     @property
-    def max_shaft_speed(self) -> float: ...
+    def max_shaft_speed(self) -> float:
+        """The shaft-speed limit (rad/s)."""
 
 # NavalVessel: euler (8 states, 4 inputs)
 @final
@@ -1059,18 +1110,23 @@ class NavalVessel(Model):
     """The naval vessel (see ``marine_dynamics.models.navalvessel``); pickles."""
 
     def __new__(
-        cls, water_density: float | None = None, gravity: float | None = None
+        cls,
+        water_density: float | None = None,
+        gravity: float | None = None,
     ) -> NavalVessel: ...
     def speed(self, x: ArrayLike) -> float:
         """``U = sqrt(u^2 + v^2)`` (m/s)."""
     def mass_matrix(self) -> _F:
-        """The 4x4 mass matrix, order ``[u, v, p, r]``."""
+        """The 4x4 mass matrix in the order ``[u, v, p, r]``."""
     @property
-    def mass(self) -> float: ...
+    def mass(self) -> float:
+        """``m = rho * 357 m^3`` (kg)."""
     @property
-    def water_density(self) -> float: ...
+    def water_density(self) -> float:
+        """The water density ``ρ`` (kg/m³)."""
     @property
-    def gravity(self) -> float: ...
+    def gravity(self) -> float:
+        """The gravity ``g`` (m/s²)."""
 
 # Norrbin: euler (5 states, 1 inputs), maneuvering (7 states, 1 inputs)
 @final
@@ -1096,22 +1152,29 @@ class Norrbin(Model):
         """``r_dot = (K delta + d_r - n3 r^3 - n1 r) / T`` (rad/s^2)."""
     def rudder_rate(self, delta: float, delta_c: float) -> float:
         """``delta_dot`` (rad/s) of the rudder servo."""
-    @property
-    def speed(self) -> float: ...
-    @property
-    def gain(self) -> float: ...
-    @property
-    def time_constant(self) -> float: ...
-    @property
-    def norrbin_coefficients(self) -> tuple[float, float]: ...
-    @property
-    def max_rudder_angle(self) -> float: ...
-    @property
-    def max_rudder_rate(self) -> float: ...
-    @property
-    def rudder_time_constant(self) -> float: ...
     def maneuvering_state(self, x: ArrayLike) -> _F:
         """``[x, y, psi, r, delta]`` -> ``[x, y, psi, U, 0, r, delta]`` (7 states unchanged)."""
+    @property
+    def speed(self) -> float:
+        """The forward speed ``U`` (m/s)."""
+    @property
+    def gain(self) -> float:
+        """The gain ``K`` (1/s)."""
+    @property
+    def time_constant(self) -> float:
+        """The time constant ``T`` (s)."""
+    @property
+    def norrbin_coefficients(self) -> tuple[float, float]:
+        """``(n1, n3)``."""
+    @property
+    def max_rudder_angle(self) -> float:
+        """The rudder limit (rad)."""
+    @property
+    def max_rudder_rate(self) -> float:
+        """The rudder rate limit (rad/s)."""
+    @property
+    def rudder_time_constant(self) -> float:
+        """The rudder servo time constant (s)."""
 
 # Every model the Simulator, the trials, trim and linearisation accept.
 _Model = Model

@@ -325,3 +325,95 @@ def test_environment_getters_live_on_the_base_class() -> None:
         assert not hasattr(m, "water_density")
         with pytest.raises(AttributeError, match="not a 6-DOF vessel"):
             _ = m.current
+
+
+def _state_input(m: md.Model, form: str = "euler") -> tuple[np.ndarray, np.ndarray]:
+    x, u = _state(m, form), _input(m)
+    if isinstance(m, md.Craft):
+        u = np.array([10.0, 1.0, 0.5, 0.1, 0.2, 0.3])  # a craft's inputs are tau
+    return x, u
+
+
+@pytest.mark.parametrize("m", INSTANCES, ids=IDS)
+def test_no_external_force_is_the_plain_derivative(m: md.Model) -> None:
+    """``w=None`` and ``w = 0`` give the plain derivative to the bit, in every form and for every
+    class (the base class's ``derivative``, which ``Craft`` overrides with its ``tau`` form)."""
+    for form in m.attitude_forms:
+        x, u = _state_input(m, form)
+        plain = md.Model.derivative(m, x, u)
+        np.testing.assert_array_equal(md.Model.derivative(m, x, u, w=None), plain)
+        np.testing.assert_array_equal(md.Model.derivative(m, x, u, 0.0, np.zeros(6)), plain)
+        np.testing.assert_array_equal(md.Model.derivative(m, x, u, w=[0, 0, 0, 0, 0, 0]), plain)
+
+
+SIX_DOF = [m for m in INSTANCES if "quaternion" in m.attitude_forms]
+
+
+@pytest.mark.parametrize("m", SIX_DOF, ids=[type(m).__name__ for m in SIX_DOF])
+def test_external_force_enters_the_force_balance(m: md.Model) -> None:
+    """For a 6-DOF vessel ``M (nu_dot(w) - nu_dot(0)) = w`` to rounding (``M`` from
+    ``vessel_terms``), in both attitude forms; the pose and actuator-state rates do not move.
+    ``w`` is scaled to the vessel (``M`` times a moderate acceleration) so that the difference of
+    the two derivatives is not lost in their rounding."""
+    for form in ("euler", "quaternion"):
+        x, u = _state_input(m, form)
+        k = 6 if form == "euler" else 7
+        mass = m.vessel_terms(x, u)["mass_matrix"]
+        w = mass @ np.array([0.02, -0.01, 0.015, 0.03, -0.02, 0.04])
+        plain = md.Model.derivative(m, x, u)
+        forced = md.Model.derivative(m, x, u, w=w)
+        scale = np.abs(w).max()
+        np.testing.assert_allclose(
+            mass @ (forced - plain)[k : k + 6], w, rtol=1e-9, atol=1e-9 * scale
+        )
+        np.testing.assert_array_equal(forced[:k], plain[:k])
+        np.testing.assert_array_equal(forced[k + 6 :], plain[k + 6 :])
+
+
+def test_remus100_takes_a_tether_force_with_its_current() -> None:
+    """The REMUS 100 with a current: a pure surge pull ``X`` gives ``nu_dot = M^-1 [X, 0, ...]``
+    more, in {b} about the CO (the named case of the acceptance test)."""
+    m = models.remus100(current_speed=0.3, current_direction=1.0)
+    x, u = _state(m), _input(m)
+    w = np.array([5.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+    delta = m.derivative(x, u, w=w) - m.derivative(x, u)
+    expected = np.linalg.solve(m.mass_matrix(), w)
+    np.testing.assert_allclose(delta[6:12], expected, rtol=1e-9, atol=1e-15)
+    assert delta[6] > 0.0
+
+
+@pytest.mark.parametrize(
+    "m",
+    [models.supply(current_speed=0.2), models.clarke83(100, 20, 10, 0.8, 27, -3)],
+    ids=["Supply", "Clarke83"],
+)
+def test_a_surge_sway_yaw_model_takes_x_y_n_and_refuses_heave(m: md.Model) -> None:
+    """``[X, Y, N]`` of ``w`` act through the 3x3 mass matrix; a heave force, roll or pitch
+    moment has nothing to act on and is refused (not dropped) with a ``MarineError`` naming
+    ``w``."""
+    x, u = _state(m), _input(m)
+    w = np.array([2.0e4, -1.0e4, 0.0, 0.0, 0.0, 3.0e5])
+    delta = m.derivative(x, u, w=w) - m.derivative(x, u)
+    np.testing.assert_allclose(m.mass_matrix() @ delta[3:6], w[[0, 1, 5]], rtol=1e-9)
+    np.testing.assert_array_equal(delta[:3], 0.0)
+    for i in (2, 3, 4):
+        refused = np.zeros(6)
+        refused[i] = 1.0
+        with pytest.raises(MarineError, match=rf"w is refused by {type(m).__name__}.*heave"):
+            m.derivative(x, u, w=refused)
+
+
+@pytest.mark.parametrize("m", INSTANCES, ids=IDS)
+def test_bad_external_forces_raise_naming_w(m: md.Model) -> None:
+    x, u = _state_input(m)
+    for bad in (np.zeros(3), np.zeros((6, 1)), np.zeros(7)):
+        with pytest.raises(MarineError, match=r"w must have shape \(6,\)"):
+            md.Model.derivative(m, x, u, w=bad)
+    nan = np.zeros(6)
+    nan[4] = np.nan
+    with pytest.raises(MarineError, match="w must be finite"):
+        md.Model.derivative(m, x, u, w=nan)
+    with pytest.raises(MarineError, match="w"):
+        md.Model.derivative(m, x, u, w=np.array(["a"] * 6))
+    with pytest.raises(MarineError, match="w"):
+        md.Model.derivative(m, x, u, w=np.zeros(6, dtype=complex))

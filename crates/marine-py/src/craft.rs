@@ -182,18 +182,24 @@ impl Craft {
         )
     }
 
-    /// `x_dot = f(x, tau)` for 12 (Euler) or 13 (quaternion) states: the inputs of a craft
-    /// are the generalised forces `tau` (N, N m); time-invariant, so `t` is not used.
-    #[pyo3(signature = (x, tau, t = 0.0))]
+    /// `x_dot = f(x, tau + w)` for 12 (Euler) or 13 (quaternion) states: the inputs of a
+    /// craft are the generalised forces `tau` (N, N m); an external force `w` (N, N m, in `{b}`
+    /// about the CO; `None` for none) is added to them, as `Model.derivative` adds it;
+    /// time-invariant, so `t` is not used.
+    #[pyo3(signature = (x, tau, t = 0.0, w = None))]
     fn derivative<'py>(
         &self,
         py: Python<'py>,
         x: &Bound<'py, PyAny>,
         tau: &Bound<'py, PyAny>,
         t: f64,
+        w: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let _ = t;
-        let tau: Vector6<f64> = vector(tau, "tau")?;
+        let mut tau: Vector6<f64> = vector(tau, "tau")?;
+        if let Some(w) = w {
+            tau += vector::<6>(w, "w")?;
+        }
         let (shape, _) = array(x, "x")?;
         match shape.as_slice() {
             [12] => {
@@ -285,7 +291,10 @@ impl Craft {
         """``1/2 nu^T M nu`` (J)."""
     def acceleration(self, eta: ArrayLike, nu: ArrayLike, tau: ArrayLike) -> _F:
         """``nu_dot`` (m/s^2, rad/s^2) under the total generalised force ``tau``, with current."""
-    def derivative(self, x: ArrayLike, tau: ArrayLike, t: float = 0.0) -> _F:
-        """``x_dot`` for ``x = [eta; nu]``, shape (12,) (Euler) or (13,) (quaternion)."""
+    def derivative(
+        self, x: ArrayLike, tau: ArrayLike, t: float = 0.0, w: ArrayLike | None = None
+    ) -> _F:
+        """``x_dot`` for ``x = [eta; nu]``, shape (12,) (Euler) or (13,) (quaternion), under
+        ``tau + w``."""
 "#;
 }

@@ -14,7 +14,11 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 
-use crate::convert::{IntoPy, RealArg, array, marine_err, shape_text, to_py1, to_py2};
+use marine_core::nalgebra::Vector6;
+
+use crate::convert::{
+    IntoPy, RealArg, array, core_err, marine_err, shape_text, to_py1, to_py2, vector,
+};
 use crate::unit_checks::{self, Shaft};
 
 /// A core model erased with run-time sizes, shared between the `Model` and its runs.
@@ -212,16 +216,25 @@ impl Model {
         x: &Bound<'py, PyAny>,
         u: &Bound<'py, PyAny>,
         t: RealArg,
+        w: Option<&Bound<'py, PyAny>>,
         check_units: bool,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let t = t.get_any("t")?;
         let (form, xd, ud) = self.checked(x, u, t)?;
+        let w: Option<Vector6<f64>> = w.map(|w| vector(w, "w")).transpose()?;
         if check_units {
             unit_checks::check(py, &self.shafts, &ud, ud.len(), 1)?;
         }
         let m = &form.model;
         let mut xdot = vec![0.0; m.n_x()];
-        m.derivative_into(t, &xd, &ud, None, &mut xdot).py()?;
+        m.derivative_into(t, &xd, &ud, w.as_ref(), &mut xdot)
+            .map_err(|e| match e {
+                // The model takes no such component of `w` (a heave force on a 3-DOF ship).
+                marine_core::Error::Unsupported { .. } => {
+                    marine_err(format!("w is refused by {}: {e}", self.class))
+                }
+                e => core_err(e),
+            })?;
         if let Some(i) = xdot.iter().position(|z| !z.is_finite()) {
             return Err(marine_err(format!(
                 "the derivative is not finite at index {i} for these finite x and u (a value far \
@@ -243,18 +256,26 @@ impl Model {
 
 #[pymethods]
 impl Model {
-    /// `x_dot = f(t, x, u)`: the form is picked by `len(x)` (Euler angles, a quaternion, or the
-    /// maneuvering form); `t` in s. A shaft command above `unit_checks.SHAFT_FACTOR` times its
-    /// limit is reported as the `Simulator` does (`MarineWarning` by default).
-    #[pyo3(signature = (x, u, t = RealArg::val(0.0)), text_signature = "($self, x, u, t=0.0)")]
+    /// `x_dot = f(t, x, u, w)`: the form is picked by `len(x)` (Euler angles, a quaternion, or
+    /// the maneuvering form); `t` in s. `w = [X, Y, Z, K, M, N]` (N, N m, in `{b}` about the CO;
+    /// `None` for none) is an external generalised force (waves, a tether, contact) added to
+    /// the right-hand side, `M nu_dot + C + D + g = tau + w`; a model without the degree of
+    /// freedom a component acts on refuses it (`MarineError` naming `w`). A shaft command above
+    /// `unit_checks.SHAFT_FACTOR` times its limit is reported as the `Simulator` does
+    /// (`MarineWarning` by default).
+    #[pyo3(
+        signature = (x, u, t = RealArg::val(0.0), w = None),
+        text_signature = "($self, x, u, t=0.0, w=None)"
+    )]
     fn derivative<'py>(
         &self,
         py: Python<'py>,
         x: &Bound<'py, PyAny>,
         u: &Bound<'py, PyAny>,
         t: RealArg,
+        w: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        self.derivative_impl(py, x, u, t, true)
+        self.derivative_impl(py, x, u, t, w, true)
     }
 
     /// `derivative` without the unit check of shaft commands, for the `mss` layer (which takes
@@ -267,7 +288,7 @@ impl Model {
         u: &Bound<'py, PyAny>,
         t: RealArg,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        self.derivative_impl(py, x, u, t, false)
+        self.derivative_impl(py, x, u, t, None, false)
     }
 
     /// The terms of `M nu_dot + C + D + g = tau + tau_c` of a 6-DOF model at `(t, x, u)`, in
@@ -531,8 +552,15 @@ pub const STUB: &str = r#"
     pickles exactly (``pickle.loads(pickle.dumps(m))`` has the same ``repr`` and derivative).
     """
 
-    def derivative(self, x: ArrayLike, u: ArrayLike, t: float = 0.0) -> _F:
-        """``x_dot = f(t, x, u)``; the attitude form is picked by ``len(x)``; every value finite.
+    def derivative(
+        self, x: ArrayLike, u: ArrayLike, t: float = 0.0, w: ArrayLike | None = None
+    ) -> _F:
+        """``x_dot = f(t, x, u, w)``; the attitude form is picked by ``len(x)``; every value finite.
+
+        ``w = [X, Y, Z, K, M, N]`` (N, N m, in ``{b}`` about the CO; ``None`` for none) is an
+        external generalised force (waves, a tether, contact): ``M nu_dot + C + D + g = tau + w``.
+        A model without the degree of freedom a component acts on refuses it (``MarineError``
+        naming ``w``, e.g. a heave force on a surge-sway-yaw ship).
 
         A shaft command above ``unit_checks.SHAFT_FACTOR`` times its limit is reported
         (:class:`MarineWarning` by default, see :mod:`marine_dynamics.unit_checks`)."""

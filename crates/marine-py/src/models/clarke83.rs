@@ -3,13 +3,12 @@
 //! Only conversions: the physics lives in `marine_core::models::clarke83`.
 
 use marine_core::models::clarke83::{Clarke83 as CoreClarke83, Clarke83Params, Rudder};
-use marine_core::nalgebra::SVector;
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::convert::{IntoPy, scalar, to_py1, to_py2, vector};
-use crate::hydrostatics::environment;
+use crate::convert::{IntoPy, scalar, to_py1, to_py2};
+use crate::models::common::{Args, Env, env_args, environment, model_methods};
 
 /// The Clarke (1983) ship (see `marine_dynamics.models.clarke83`).
 #[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "Clarke83", frozen)]
@@ -17,8 +16,23 @@ pub struct Clarke83 {
     pub(crate) model: CoreClarke83<f64>,
 }
 
-#[pymethods]
-impl Clarke83 {
+model_methods! {
+    impl Clarke83 {
+        speed:
+            /// `U = sqrt(u^2 + v^2)` (m/s).
+            fixed(6);
+        matrices: [
+            /// The mass matrix `M`, shape (3, 3).
+            mass_matrix,
+        ];
+        getters: [
+            /// The length `L` (m).
+            length: f64,
+            /// The mass `m` (kg).
+            mass: f64,
+        ];
+    }
+
     #[new]
     #[pyo3(signature = (
         length, beam, draft, block_coefficient, r66, xg, t_surge = None, rudder_area = None,
@@ -57,22 +71,9 @@ impl Clarke83 {
                 x: rudder_x.unwrap_or(est.x),
             },
         };
-        let env = environment(water_density, None, None)?;
-        Self {
-            model: CoreClarke83::new(params, env).py()?,
-        }
-        .init(py)
-    }
-
-    /// `U = sqrt(u^2 + v^2)` (m/s).
-    fn speed(&self, x: &Bound<'_, PyAny>) -> PyResult<f64> {
-        let x: SVector<f64, 6> = vector(x, "x")?;
-        Ok(self.model.speed(&x))
-    }
-
-    /// The mass matrix `M`, shape (3, 3).
-    fn mass_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        to_py2(py, self.model.mass_matrix())
+        let env = environment(water_density, None, None, [0.0; 3])?;
+        let model = CoreClarke83::new(params, env).py()?;
+        Self { model }.init(py)
     }
 
     /// `N(U)` at the speed `U` (m/s), shape (3, 3).
@@ -101,19 +102,11 @@ impl Clarke83 {
                 .rudder_force(scalar(speed, "speed")?, scalar(delta, "delta")?),
         ))
     }
-
-    #[getter]
-    fn length(&self) -> f64 {
-        self.model.length()
-    }
-
-    #[getter]
-    fn mass(&self) -> f64 {
-        self.model.mass()
-    }
 }
 
 impl crate::models::Row for Clarke83 {
+    const ENV: &'static [Env] = &[Env::WaterDensity];
+
     fn repr_string(&self) -> String {
         let p = self.model.params();
         format!(
@@ -122,13 +115,10 @@ impl crate::models::Row for Clarke83 {
         )
     }
 
-    fn args<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
-        let m = &self.model;
-        let p = m.params();
-        let args = (
+    fn args<'py>(&self, py: Python<'py>) -> Args<'py> {
+        let p = self.model.params();
+        let (r, e) = (&p.rudder, self.model.environment());
+        let own = [
             p.length,
             p.beam,
             p.draft,
@@ -136,13 +126,13 @@ impl crate::models::Row for Clarke83 {
             p.r66,
             p.xg,
             p.t_surge,
-            p.rudder.area,
-            p.rudder.lift_slope,
-            p.rudder.x,
-            m.environment().water_density,
-        )
-            .into_pyobject(py)?;
-        Ok((args, None))
+        ];
+        let mut args = Vec::with_capacity(11);
+        for v in own.into_iter().chain([r.area, r.lift_slope, r.x]) {
+            args.push(v.into_pyobject(py)?.into_any());
+        }
+        args.extend(env_args(py, e, Self::ENV)?);
+        Ok((PyTuple::new(py, args)?, None))
     }
 }
 
@@ -163,19 +153,11 @@ impl Clarke83 {
         rudder_area: float | None = None,
         rudder_lift_slope: float | None = None,
         rudder_x: float | None = None,
-        water_density: float | None = None,
+        {environment}
     ) -> Clarke83: ...
-    def speed(self, x: ArrayLike) -> float:
-        """``U = sqrt(u^2 + v^2)`` (m/s)."""
-    def mass_matrix(self) -> _F:
-        """The mass matrix ``M``, shape (3, 3)."""
     def damping_matrix(self, speed: float) -> _F:
         """``N(U)`` at the speed ``U`` (m/s), shape (3, 3)."""
     def rudder_force(self, speed: float, delta: float) -> _F:
         """The rudder force ``[0, Y, N]`` (N, N m) at speed ``U`` (m/s) and rudder angle (rad)."""
-    @property
-    def length(self) -> float: ...
-    @property
-    def mass(self) -> float: ...
 "#;
 }

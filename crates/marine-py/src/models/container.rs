@@ -5,13 +5,12 @@
 use marine_core::models::container::{
     Container as CoreContainer, LinearContainer as CoreLinearContainer,
 };
-use marine_core::nalgebra::SVector;
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::convert::{IntoPy, scalar, to_py1, to_py2, vector};
-use crate::hydrostatics::environment;
+use crate::convert::{IntoPy, scalar, to_py1, to_py2};
+use crate::models::common::{Args, Env, env_args, env_repr, environment, model_methods};
 
 type Py1<'py> = Bound<'py, PyArray1<f64>>;
 type Py2<'py> = Bound<'py, PyArray2<f64>>;
@@ -22,52 +21,34 @@ pub struct Container {
     pub(crate) model: CoreContainer<f64>,
 }
 
-#[pymethods]
-impl Container {
+model_methods! {
+    impl Container {
+        speed:
+            /// `U = sqrt(u^2 + v^2)` (m/s).
+            fixed(10);
+        matrices: [
+            /// The non-dimensional sway-roll-yaw mass matrix, shape (3, 3).
+            mass_matrix_prime,
+        ];
+        getters: [
+            /// The gravity `g` (m/s²).
+            gravity: f64 = |m| m.environment().gravity,
+            /// The length `L` (m).
+            length: f64,
+            /// The rudder limit (rad).
+            max_rudder_angle: f64,
+            /// The rudder rate limit (rad/s).
+            max_rudder_rate: f64,
+            /// The shaft-speed limit (rad/s).
+            max_shaft_speed: f64,
+        ];
+    }
+
     #[new]
     #[pyo3(signature = (gravity = None))]
     fn new(py: Python<'_>, gravity: Option<f64>) -> PyResult<pyo3::PyClassInitializer<Self>> {
-        let env = environment(None, gravity, None)?;
-        Self {
-            model: CoreContainer::new(env).py()?,
-        }
-        .init(py)
-    }
-
-    /// `U = sqrt(u^2 + v^2)` (m/s).
-    fn speed(&self, x: &Bound<'_, PyAny>) -> PyResult<f64> {
-        let x: SVector<f64, 10> = vector(x, "x")?;
-        Ok(self.model.speed(&x))
-    }
-
-    /// The non-dimensional sway-roll-yaw mass matrix, shape (3, 3).
-    fn mass_matrix_prime<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        to_py2(py, self.model.mass_matrix_prime())
-    }
-
-    #[getter]
-    fn gravity(&self) -> f64 {
-        self.model.environment().gravity
-    }
-
-    #[getter]
-    fn length(&self) -> f64 {
-        self.model.length()
-    }
-
-    #[getter]
-    fn max_rudder_angle(&self) -> f64 {
-        self.model.max_rudder_angle()
-    }
-
-    #[getter]
-    fn max_rudder_rate(&self) -> f64 {
-        self.model.max_rudder_rate()
-    }
-
-    #[getter]
-    fn max_shaft_speed(&self) -> f64 {
-        self.model.max_shaft_speed()
+        let model = CoreContainer::new(environment(None, gravity, None, [0.0; 3])?).py()?;
+        Self { model }.init(py)
     }
 }
 
@@ -77,15 +58,23 @@ pub struct LinearContainer {
     pub(crate) model: CoreLinearContainer<f64>,
 }
 
-#[pymethods]
-impl LinearContainer {
+model_methods! {
+    impl LinearContainer {
+        getters: [
+            /// The nominal speed `U0` (m/s).
+            nominal_speed: f64,
+            /// The rudder limit (rad).
+            max_rudder_angle: f64 = |m| m.rudder().max_angle,
+            /// The rudder rate limit (rad/s).
+            max_rudder_rate: f64 = |m| m.rudder().max_rate,
+        ];
+    }
+
     #[new]
     #[pyo3(signature = (u0 = 7.0))]
     fn new(py: Python<'_>, u0: f64) -> PyResult<pyo3::PyClassInitializer<Self>> {
-        Self {
-            model: CoreLinearContainer::new(u0).py()?,
-        }
-        .init(py)
+        let model = CoreLinearContainer::new(u0).py()?;
+        Self { model }.init(py)
     }
 
     /// `U = sqrt(U0^2 + v^2)` (m/s) for the sway speed `v`.
@@ -105,34 +94,21 @@ impl LinearContainer {
         let (m, n, g, b) = self.model.prime_matrices();
         (to_py2(py, m), to_py2(py, n), to_py2(py, g), to_py1(py, b))
     }
-
-    #[getter]
-    fn nominal_speed(&self) -> f64 {
-        self.model.nominal_speed()
-    }
-
-    #[getter]
-    fn max_rudder_angle(&self) -> f64 {
-        self.model.rudder().max_angle
-    }
-
-    #[getter]
-    fn max_rudder_rate(&self) -> f64 {
-        self.model.rudder().max_rate
-    }
 }
 
 impl crate::models::Row for Container {
+    const ENV: &'static [Env] = &[Env::Gravity];
+
     fn repr_string(&self) -> String {
-        format!("Container(gravity={})", self.model.environment().gravity)
+        format!(
+            "Container({})",
+            env_repr(self.model.environment(), Self::ENV)
+        )
     }
 
-    fn args<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
-        let args = (self.model.environment().gravity,).into_pyobject(py)?;
-        Ok((args, None))
+    fn args<'py>(&self, py: Python<'py>) -> Args<'py> {
+        let args = env_args(py, self.model.environment(), Self::ENV)?;
+        Ok((PyTuple::new(py, args)?, None))
     }
 }
 
@@ -141,12 +117,8 @@ impl crate::models::Row for LinearContainer {
         format!("LinearContainer(u0={})", self.model.nominal_speed())
     }
 
-    fn args<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
-        let args = (self.model.nominal_speed(),).into_pyobject(py)?;
-        Ok((args, None))
+    fn args<'py>(&self, py: Python<'py>) -> Args<'py> {
+        Ok((PyTuple::new(py, [self.model.nominal_speed()])?, None))
     }
 }
 
@@ -155,21 +127,10 @@ impl Container {
     pub const STUB: &str = r#"
     """The Son & Nomoto container ship (see ``marine_dynamics.models.container``); pickles."""
 
-    def __new__(cls, gravity: float | None = None) -> Container: ...
-    def speed(self, x: ArrayLike) -> float:
-        """``U = sqrt(u^2 + v^2)`` (m/s)."""
-    def mass_matrix_prime(self) -> _F:
-        """The non-dimensional sway-roll-yaw mass matrix, shape (3, 3)."""
-    @property
-    def gravity(self) -> float: ...
-    @property
-    def length(self) -> float: ...
-    @property
-    def max_rudder_angle(self) -> float: ...
-    @property
-    def max_rudder_rate(self) -> float: ...
-    @property
-    def max_shaft_speed(self) -> float: ...
+    def __new__(
+        cls,
+        {environment}
+    ) -> Container: ...
 "#;
 }
 
@@ -185,11 +146,5 @@ impl LinearContainer {
         """``(A_nu, A_eta, b)``: ``nu_dot = A_nu nu + A_eta eta + b delta`` at ``v = 0``."""
     def prime_matrices(self) -> tuple[_F, _F, _F, _F]:
         """``(M', N', G', b')`` of MSS Lcontainer."""
-    @property
-    def nominal_speed(self) -> float: ...
-    @property
-    def max_rudder_angle(self) -> float: ...
-    @property
-    def max_rudder_rate(self) -> float: ...
 "#;
 }

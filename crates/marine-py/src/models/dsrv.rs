@@ -1,12 +1,11 @@
 //! Binding of the DSRV pitch-plane model (`marine_core::models::dsrv`). Only conversions.
 
 use marine_core::models::dsrv::Dsrv as CoreDsrv;
-use marine_core::nalgebra::SVector;
-use numpy::PyArray2;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::convert::{IntoPy, scalar, to_py2, vector};
+use crate::convert::{IntoPy, scalar};
+use crate::models::common::{Args, model_methods};
 
 /// The DSRV in the pitch plane (see `marine_dynamics.models.dsrv`).
 #[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "Dsrv", frozen)]
@@ -14,37 +13,28 @@ pub struct Dsrv {
     pub(crate) model: CoreDsrv<f64>,
 }
 
-#[pymethods]
-impl Dsrv {
+model_methods! {
+    impl Dsrv {
+        speed:
+            /// `U = sqrt(U0^2 + w^2)` (m/s).
+            fixed(5);
+        matrices: [
+            /// The 2x2 mass matrix (non-dimensional, as MSS).
+            mass_matrix,
+        ];
+        getters: [
+            /// The cruise speed `U0` (m/s).
+            cruise_speed: f64,
+            /// The stern-plane limit, 30 deg (rad).
+            input_limit: f64,
+        ];
+    }
+
     #[new]
     #[pyo3(signature = (cruise_speed = 4.11))]
     fn new(py: Python<'_>, cruise_speed: f64) -> PyResult<pyo3::PyClassInitializer<Self>> {
-        Self {
-            model: CoreDsrv::new(scalar(cruise_speed, "cruise_speed")?).py()?,
-        }
-        .init(py)
-    }
-
-    /// `U = sqrt(U0^2 + w^2)` (m/s).
-    fn speed(&self, x: &Bound<'_, PyAny>) -> PyResult<f64> {
-        let x: SVector<f64, 5> = vector(x, "x")?;
-        Ok(self.model.speed(&x))
-    }
-
-    /// The 2x2 mass matrix (non-dimensional, as MSS).
-    fn mass_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        to_py2(py, self.model.mass_matrix())
-    }
-
-    #[getter]
-    fn cruise_speed(&self) -> f64 {
-        self.model.cruise_speed()
-    }
-
-    /// 30 deg in rad.
-    #[getter]
-    fn input_limit(&self) -> f64 {
-        self.model.input_limit()
+        let model = CoreDsrv::new(scalar(cruise_speed, "cruise_speed")?).py()?;
+        Self { model }.init(py)
     }
 }
 
@@ -53,12 +43,8 @@ impl crate::models::Row for Dsrv {
         format!("Dsrv(cruise_speed={})", self.model.cruise_speed())
     }
 
-    fn args<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
-        let args = PyTuple::new(py, [self.model.cruise_speed()])?;
-        Ok((args, None))
+    fn args<'py>(&self, py: Python<'py>) -> Args<'py> {
+        Ok((PyTuple::new(py, [self.model.cruise_speed()])?, None))
     }
 }
 
@@ -68,14 +54,5 @@ impl Dsrv {
     """The DSRV in the pitch plane (see ``marine_dynamics.models.dsrv``); immutable, pickles."""
 
     def __new__(cls, cruise_speed: float = 4.11) -> Dsrv: ...
-    def speed(self, x: ArrayLike) -> float:
-        """``U = sqrt(U0^2 + w^2)`` (m/s)."""
-    def mass_matrix(self) -> _F:
-        """The 2x2 mass matrix (non-dimensional)."""
-    @property
-    def cruise_speed(self) -> float: ...
-    @property
-    def input_limit(self) -> float:
-        """30 deg (rad)."""
 "#;
 }

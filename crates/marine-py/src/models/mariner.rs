@@ -3,12 +3,11 @@
 //! Only conversions: the physics lives in `marine_core::models::mariner`.
 
 use marine_core::models::mariner::Mariner as CoreMariner;
-use marine_core::nalgebra::SVector;
-use numpy::PyArray2;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::convert::{IntoPy, to_py2, vector};
+use crate::convert::IntoPy;
+use crate::models::common::{Args, model_methods};
 
 /// The Mariner-class cargo ship (see `marine_dynamics.models.mariner`).
 #[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "Mariner", frozen)]
@@ -16,51 +15,34 @@ pub struct Mariner {
     pub(crate) model: CoreMariner<f64>,
 }
 
-#[pymethods]
-impl Mariner {
+model_methods! {
+    impl Mariner {
+        speed:
+            /// `U = sqrt(u^2 + v^2)` (m/s).
+            fixed(7);
+        matrices: [
+            /// The non-dimensional mass matrix, shape (3, 3).
+            mass_matrix_prime,
+        ];
+        getters: [
+            /// The nominal speed `U0` (m/s).
+            nominal_speed: f64,
+            /// The length `L` (m).
+            length: f64,
+            /// The rudder limit (rad).
+            max_rudder_angle: f64,
+            /// The rudder rate limit (rad/s).
+            max_rudder_rate: f64,
+            /// The rudder servo time constant (s).
+            rudder_time_constant: f64 = |m| m.rudder().time_constant,
+        ];
+    }
+
     #[new]
     #[pyo3(signature = (u0 = 7.7175))]
     fn new(py: Python<'_>, u0: f64) -> PyResult<pyo3::PyClassInitializer<Self>> {
-        Self {
-            model: CoreMariner::new(u0).py()?,
-        }
-        .init(py)
-    }
-
-    /// `U = sqrt(u^2 + v^2)` (m/s).
-    fn speed(&self, x: &Bound<'_, PyAny>) -> PyResult<f64> {
-        let x: SVector<f64, 7> = vector(x, "x")?;
-        Ok(self.model.speed(&x))
-    }
-
-    /// The non-dimensional mass matrix, shape (3, 3).
-    fn mass_matrix_prime<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        to_py2(py, self.model.mass_matrix_prime())
-    }
-
-    #[getter]
-    fn nominal_speed(&self) -> f64 {
-        self.model.nominal_speed()
-    }
-
-    #[getter]
-    fn length(&self) -> f64 {
-        self.model.length()
-    }
-
-    #[getter]
-    fn max_rudder_angle(&self) -> f64 {
-        self.model.max_rudder_angle()
-    }
-
-    #[getter]
-    fn max_rudder_rate(&self) -> f64 {
-        self.model.max_rudder_rate()
-    }
-
-    #[getter]
-    fn rudder_time_constant(&self) -> f64 {
-        self.model.rudder().time_constant
+        let model = CoreMariner::new(u0).py()?;
+        Self { model }.init(py)
     }
 }
 
@@ -69,12 +51,8 @@ impl crate::models::Row for Mariner {
         format!("Mariner(u0={})", self.model.nominal_speed())
     }
 
-    fn args<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
-        let args = (self.model.nominal_speed(),).into_pyobject(py)?;
-        Ok((args, None))
+    fn args<'py>(&self, py: Python<'py>) -> Args<'py> {
+        Ok((PyTuple::new(py, [self.model.nominal_speed()])?, None))
     }
 }
 
@@ -84,19 +62,5 @@ impl Mariner {
     """The Mariner-class cargo ship (see ``marine_dynamics.models.mariner``); pickles."""
 
     def __new__(cls, u0: float = 7.7175) -> Mariner: ...
-    def speed(self, x: ArrayLike) -> float:
-        """``U = sqrt(u^2 + v^2)`` (m/s)."""
-    def mass_matrix_prime(self) -> _F:
-        """The non-dimensional mass matrix, shape (3, 3)."""
-    @property
-    def nominal_speed(self) -> float: ...
-    @property
-    def length(self) -> float: ...
-    @property
-    def max_rudder_angle(self) -> float: ...
-    @property
-    def max_rudder_rate(self) -> float: ...
-    @property
-    def rudder_time_constant(self) -> float: ...
 "#;
 }

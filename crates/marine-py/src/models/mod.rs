@@ -19,12 +19,13 @@ use std::sync::Arc;
 use marine_core::model::erase_exact;
 use marine_core::nalgebra::SVector;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyTuple};
+use pyo3::types::PyDict;
 
 use crate::convert::{array, marine_err, shape_text};
 use crate::model::{Core, Form, Model};
 
 pub mod clarke83;
+pub mod common;
 pub mod container;
 pub mod dsrv;
 pub mod mariner;
@@ -48,12 +49,12 @@ pub trait Row {
     ///
     /// # Errors
     /// A Python error converting the arguments.
-    fn args<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, PyDict>>)>;
+    fn args<'py>(&self, py: Python<'py>) -> common::Args<'py>;
     /// The constructor `__reduce__` calls, if not the class itself (`"from_json"`).
     const CTOR: Option<&'static str> = None;
+    /// The environment keywords of the constructor, in order (the stub generator writes them
+    /// where the class's `STUB` says `{environment}`).
+    const ENV: &'static [common::Env] = &[];
 }
 
 /// The shaft-speed inputs `(index, limit in rad/s)` that the rpm-for-rad/s check of
@@ -96,6 +97,10 @@ pub struct RowInfo {
     pub forms: &'static [(&'static str, usize, usize)],
     /// The stub text of the class's own members (constructor and extras).
     pub stub: &'static str,
+    /// The constructor's environment keywords.
+    pub env: &'static [common::Env],
+    /// The members written by [`common::model_methods!`].
+    pub members: &'static [common::Member],
 }
 
 /// The model table: one row per Python model class,
@@ -141,6 +146,8 @@ macro_rules! model_table {
             class: stringify!($class),
             forms: &[$((stringify!($form), $nx, $nu)),+],
             stub: $module::$class::STUB,
+            env: <$module::$class as Row>::ENV,
+            members: <$module::$class as common::Members>::MEMBERS,
         }),+];
 
         /// Registers the base class and every model class.
@@ -177,14 +184,19 @@ model_table! {
 
 use crate::craft;
 
+impl common::Members for craft::Craft {}
+
 /// The table as Python data for the stub generator: `[{"class", "forms": [(name, n_x, n_u)],
-/// "stub"}]`, the base class `Model` first (no forms).
+/// "stub", "environment": [(keyword, stub parameter)], "members": [(kind, name, rust type,
+/// doc)]}]`, the base class `Model` first (no forms).
 #[pyfunction]
 fn _model_table(py: Python<'_>) -> PyResult<Vec<Bound<'_, PyDict>>> {
     let base = RowInfo {
         class: "Model",
         forms: &[],
         stub: crate::model::STUB,
+        env: &[],
+        members: &[],
     };
     std::iter::once(&base)
         .chain(TABLE.iter())
@@ -193,6 +205,14 @@ fn _model_table(py: Python<'_>) -> PyResult<Vec<Bound<'_, PyDict>>> {
             d.set_item("class", r.class)?;
             d.set_item("forms", r.forms.to_vec())?;
             d.set_item("stub", r.stub)?;
+            let env: Vec<_> = r.env.iter().map(|k| (k.name(), k.stub())).collect();
+            d.set_item("environment", env)?;
+            let members: Vec<_> = r
+                .members
+                .iter()
+                .map(|m| (m.kind, m.name, m.ty, m.doc))
+                .collect();
+            d.set_item("members", members)?;
             Ok(d)
         })
         .collect()

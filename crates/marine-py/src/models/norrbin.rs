@@ -6,9 +6,9 @@ use marine_core::models::norrbin::Norrbin as CoreNorrbin;
 use marine_core::models::rudder::RudderServo;
 use numpy::PyArray1;
 use pyo3::prelude::*;
-use pyo3::types::PyTuple;
 
 use crate::convert::{IntoPy, array, marine_err, scalar, shape_text};
+use crate::models::common::{Args, model_methods};
 
 /// Norrbin's nonlinear heading model (see `marine_dynamics.models.frigate`, `zeefakkel`).
 #[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "Norrbin", frozen)]
@@ -17,6 +17,11 @@ pub struct Norrbin {
 }
 
 impl Norrbin {
+    /// A new Python `Norrbin` of the core model `model`.
+    fn build(py: Python<'_>, model: marine_core::Result<CoreNorrbin<f64>>) -> PyResult<Py<Self>> {
+        Py::new(py, Self { model: model.py()? }.init(py)?)
+    }
+
     fn ctor_args(&self) -> (f64, f64, f64, f64, f64, f64, f64, f64) {
         let m = &self.model;
         let (n1, n3) = m.norrbin_coefficients();
@@ -34,8 +39,26 @@ impl Norrbin {
     }
 }
 
-#[pymethods]
-impl Norrbin {
+model_methods! {
+    impl Norrbin {
+        getters: [
+            /// The forward speed `U` (m/s).
+            speed: f64,
+            /// The gain `K` (1/s).
+            gain: f64,
+            /// The time constant `T` (s).
+            time_constant: f64,
+            /// `(n1, n3)`.
+            norrbin_coefficients: (f64, f64),
+            /// The rudder limit (rad).
+            max_rudder_angle: f64,
+            /// The rudder rate limit (rad/s).
+            max_rudder_rate: f64,
+            /// The rudder servo time constant (s).
+            rudder_time_constant: f64 = |m| m.rudder().time_constant,
+        ];
+    }
+
     #[new]
     #[pyo3(signature = (k, t, n1, n3, speed, max_rudder_angle, max_rudder_rate, rudder_time_constant = 1.0))]
     #[allow(clippy::too_many_arguments)]
@@ -55,34 +78,20 @@ impl Norrbin {
             max_rate: scalar(max_rudder_rate, "max_rudder_rate")?,
             time_constant: scalar(rudder_time_constant, "rudder_time_constant")?,
         };
-        Self {
-            model: CoreNorrbin::new(k, t, n1, n3, speed, rudder).py()?,
-        }
-        .init(py)
+        let model = CoreNorrbin::new(k, t, n1, n3, speed, rudder).py()?;
+        Self { model }.init(py)
     }
 
     /// The frigate of van Amerongen (1982) at `speed` (m/s, 5-12).
     #[staticmethod]
     fn frigate(py: Python<'_>, speed: f64) -> PyResult<Py<Self>> {
-        Py::new(
-            py,
-            Self {
-                model: CoreNorrbin::frigate(speed).py()?,
-            }
-            .init(py)?,
-        )
+        Self::build(py, CoreNorrbin::frigate(speed))
     }
 
     /// The Zeefakkel of van Amerongen (1982) at `speed` (m/s, 1-7).
     #[staticmethod]
     fn zeefakkel(py: Python<'_>, speed: f64) -> PyResult<Py<Self>> {
-        Py::new(
-            py,
-            Self {
-                model: CoreNorrbin::zeefakkel(speed).py()?,
-            }
-            .init(py)?,
-        )
+        Self::build(py, CoreNorrbin::zeefakkel(speed))
     }
 
     /// `r_dot = (K delta + d_r - n3 r^3 - n1 r) / T` (rad/s^2).
@@ -101,42 +110,6 @@ impl Norrbin {
             .model
             .rudder()
             .rate(scalar(delta, "delta")?, scalar(delta_c, "delta_c")?))
-    }
-
-    #[getter]
-    fn speed(&self) -> f64 {
-        self.model.speed()
-    }
-
-    #[getter]
-    fn gain(&self) -> f64 {
-        self.model.gain()
-    }
-
-    #[getter]
-    fn time_constant(&self) -> f64 {
-        self.model.time_constant()
-    }
-
-    /// `(n1, n3)`.
-    #[getter]
-    fn norrbin_coefficients(&self) -> (f64, f64) {
-        self.model.norrbin_coefficients()
-    }
-
-    #[getter]
-    fn max_rudder_angle(&self) -> f64 {
-        self.model.max_rudder_angle()
-    }
-
-    #[getter]
-    fn max_rudder_rate(&self) -> f64 {
-        self.model.max_rudder_rate()
-    }
-
-    #[getter]
-    fn rudder_time_constant(&self) -> f64 {
-        self.model.rudder().time_constant
     }
 
     /// The maneuvering-form state of `x`: `[x, y, psi, r, delta]` becomes
@@ -184,12 +157,8 @@ impl crate::models::Row for Norrbin {
         )
     }
 
-    fn args<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
-        let args = self.ctor_args().into_pyobject(py)?;
-        Ok((args, None))
+    fn args<'py>(&self, py: Python<'py>) -> Args<'py> {
+        Ok((self.ctor_args().into_pyobject(py)?, None))
     }
 }
 
@@ -217,20 +186,6 @@ impl Norrbin {
         """``r_dot = (K delta + d_r - n3 r^3 - n1 r) / T`` (rad/s^2)."""
     def rudder_rate(self, delta: float, delta_c: float) -> float:
         """``delta_dot`` (rad/s) of the rudder servo."""
-    @property
-    def speed(self) -> float: ...
-    @property
-    def gain(self) -> float: ...
-    @property
-    def time_constant(self) -> float: ...
-    @property
-    def norrbin_coefficients(self) -> tuple[float, float]: ...
-    @property
-    def max_rudder_angle(self) -> float: ...
-    @property
-    def max_rudder_rate(self) -> float: ...
-    @property
-    def rudder_time_constant(self) -> float: ...
     def maneuvering_state(self, x: ArrayLike) -> _F:
         """``[x, y, psi, r, delta]`` -> ``[x, y, psi, U, 0, r, delta]`` (7 states unchanged)."""
 "#;

@@ -5,14 +5,14 @@
 
 use marine_core::models::npsauv::NpsAuv as CoreNpsAuv;
 use marine_core::nalgebra::SVector;
-use marine_core::{Current, Environment};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::convert::{IntoPy, marine_err, scalar, to_py1, to_py2, vector};
-use crate::hydrostatics::environment;
-use crate::models::{FormState, form_state};
+use crate::convert::{IntoPy, to_py1, to_py2, vector};
+use crate::models::common::{
+    Args, Env, VESSEL_ENV, env_args, env_repr, environment, model_methods,
+};
 
 /// The NPS AUV II (see `marine_dynamics.models.npsauv`).
 #[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "NpsAuv", frozen)]
@@ -20,21 +20,21 @@ pub struct NpsAuv {
     pub(crate) model: CoreNpsAuv<f64>,
 }
 
-impl NpsAuv {
-    fn env(&self) -> &Environment<f64> {
-        self.model.environment()
+model_methods! {
+    impl NpsAuv {
+        speed:
+            /// The speed `U = |[u, v, w]|` (m/s) of a 17- or 18-state `x`.
+            forms(17, 18, "[eta; nu; delta]");
+        matrices: [
+            /// `M = M_RB + M_A`, shape (6, 6).
+            mass_matrix,
+        ];
+        getters: [
+            /// The actuator time constant, 0.1 s.
+            actuator_time_constant: f64,
+        ];
     }
-}
 
-/// A state argument of shape (17,) or (18,).
-type State = FormState<17, 18>;
-
-fn state(x: &Bound<'_, PyAny>, name: &str) -> PyResult<State> {
-    form_state(x, name, "[eta; nu; delta]")
-}
-
-#[pymethods]
-impl NpsAuv {
     #[new]
     #[pyo3(signature = (
         water_density = None,
@@ -51,34 +51,10 @@ impl NpsAuv {
         current_direction: f64,
         current_vertical: f64,
     ) -> PyResult<pyo3::PyClassInitializer<Self>> {
-        let mut env = environment(water_density, gravity, None)?;
-        env.current = Current {
-            speed: scalar(current_speed, "current_speed")?,
-            direction: scalar(current_direction, "current_direction")?,
-            vertical: scalar(current_vertical, "current_vertical")?,
-        };
-        if current_speed < 0.0 {
-            return Err(marine_err(format!(
-                "current_speed must be >= 0, got {current_speed}"
-            )));
-        }
-        Self {
-            model: CoreNpsAuv::new(env).py()?,
-        }
-        .init(py)
-    }
-
-    /// The speed `U = |[u, v, w]|` (m/s).
-    fn speed(&self, x: &Bound<'_, PyAny>) -> PyResult<f64> {
-        Ok(match state(x, "x")? {
-            FormState::Euler(x) => self.model.speed(&x),
-            FormState::Quaternion(x) => self.model.speed(&x),
-        })
-    }
-
-    /// `M = M_RB + M_A`, shape (6, 6).
-    fn mass_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        to_py2(py, self.model.mass_matrix())
+        let current = [current_speed, current_direction, current_vertical];
+        let env = environment(water_density, gravity, None, current)?;
+        let model = CoreNpsAuv::new(env).py()?;
+        Self { model }.init(py)
     }
 
     /// MSS's `B_delta`, shape (2, 4).
@@ -101,39 +77,18 @@ impl NpsAuv {
     fn actuator_limits<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         to_py1(py, self.model.actuator_limits())
     }
-
-    #[getter]
-    fn actuator_time_constant(&self) -> f64 {
-        self.model.actuator_time_constant()
-    }
 }
 
 impl crate::models::Row for NpsAuv {
+    const ENV: &'static [Env] = VESSEL_ENV;
+
     fn repr_string(&self) -> String {
-        let e = self.env();
-        format!(
-            "NpsAuv(water_density={}, gravity={}, current_speed={}, current_direction={}, \
-             current_vertical={})",
-            e.water_density, e.gravity, e.current.speed, e.current.direction, e.current.vertical
-        )
+        format!("NpsAuv({})", env_repr(self.model.environment(), Self::ENV))
     }
 
-    fn args<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
-        let e = self.env();
-        let args = PyTuple::new(
-            py,
-            [
-                e.water_density,
-                e.gravity,
-                e.current.speed,
-                e.current.direction,
-                e.current.vertical,
-            ],
-        )?;
-        Ok((args, None))
+    fn args<'py>(&self, py: Python<'py>) -> Args<'py> {
+        let args = env_args(py, self.model.environment(), Self::ENV)?;
+        Ok((PyTuple::new(py, args)?, None))
     }
 }
 
@@ -144,16 +99,8 @@ impl NpsAuv {
 
     def __new__(
         cls,
-        water_density: float | None = None,
-        gravity: float | None = None,
-        current_speed: float = 0.0,
-        current_direction: float = 0.0,
-        current_vertical: float = 0.0,
+        {environment}
     ) -> NpsAuv: ...
-    def speed(self, x: ArrayLike) -> float:
-        """``U = |[u, v, w]|`` (m/s)."""
-    def mass_matrix(self) -> _F:
-        """``M = M_RB + M_A``, shape (6, 6)."""
     def pitch_yaw_input_matrix(self) -> _F:
         """MSS's ``B_delta``, shape (2, 4)."""
     def saturate(self, delta: ArrayLike) -> _F:
@@ -161,8 +108,5 @@ impl NpsAuv {
     @property
     def actuator_limits(self) -> _F:
         """``[20 deg x 4 (rad), 1500 rpm (rad/s)]``."""
-    @property
-    def actuator_time_constant(self) -> float:
-        """0.1 s."""
 "#;
 }

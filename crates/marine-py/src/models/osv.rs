@@ -3,24 +3,19 @@
 
 use marine_core::models::osv::{Osv as CoreOsv, OsvParameters};
 use marine_core::nalgebra::SVector;
-use marine_core::{Current, Environment};
-use numpy::{PyArray1, PyArray2};
+use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::convert::{IntoPy, marine_err, matrix, scalar, to_py1, to_py2, vector};
-use crate::hydrostatics::environment;
+use crate::convert::{IntoPy, matrix, scalar, to_py1, vector};
+use crate::models::common::{
+    Args, Env, VESSEL_ENV, env_args, env_repr, environment, model_methods,
+};
 
 /// The offshore supply vessel (see `marine_dynamics.models.osv`).
 #[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "Osv", frozen)]
 pub struct Osv {
     pub(crate) model: CoreOsv<f64>,
-}
-
-impl Osv {
-    fn env(&self) -> &Environment<f64> {
-        self.model.environment()
-    }
 }
 
 fn opt_vec<const N: usize>(
@@ -41,8 +36,30 @@ fn opt_scalar(v: Option<f64>, name: &str, default: f64) -> PyResult<f64> {
     }
 }
 
-#[pymethods]
-impl Osv {
+model_methods! {
+    impl Osv {
+        speed:
+            /// `U = sqrt(u^2 + v^2)` (m/s).
+            fixed(12);
+        matrices: [
+            /// `M = M_RB + M_A`, shape (6, 6).
+            mass_matrix,
+            /// `D` with `D[0, 0] = 0`, shape (6, 6).
+            damping_matrix,
+            /// `G`, shape (6, 6).
+            restoring_matrix,
+        ];
+        getters: [
+            /// The mass `m` (kg).
+            mass: f64,
+            /// `(GM_T, GM_L)` (m).
+            metacentric_heights: (f64, f64) = |m| {
+                let g = m.metacentric_heights();
+                (g[0], g[1])
+            },
+        ];
+    }
+
     #[new]
     #[pyo3(signature = (
         water_density = None,
@@ -93,17 +110,8 @@ impl Osv {
         thruster_x: Option<&Bound<'_, PyAny>>,
         thruster_y: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<pyo3::PyClassInitializer<Self>> {
-        let mut env = environment(water_density, gravity, None)?;
-        env.current = Current {
-            speed: scalar(current_speed, "current_speed")?,
-            direction: scalar(current_direction, "current_direction")?,
-            vertical: scalar(current_vertical, "current_vertical")?,
-        };
-        if current_speed < 0.0 {
-            return Err(marine_err(format!(
-                "current_speed must be >= 0, got {current_speed}"
-            )));
-        }
+        let current = [current_speed, current_direction, current_vertical];
+        let env = environment(water_density, gravity, None, current)?;
         let d = OsvParameters::<f64>::default();
         let p = OsvParameters {
             length: opt_scalar(length, "length", d.length)?,
@@ -144,12 +152,6 @@ impl Osv {
         .init(py)
     }
 
-    /// `U = sqrt(u^2 + v^2)` (m/s).
-    fn speed(&self, x: &Bound<'_, PyAny>) -> PyResult<f64> {
-        let x: SVector<f64, 12> = vector(x, "x")?;
-        Ok(self.model.speed(&x))
-    }
-
     /// The thrust `[X, Y, 0, 0, 0, N]` for `u`, shape (6,).
     fn thrust<'py>(
         &self,
@@ -160,33 +162,6 @@ impl Osv {
         Ok(to_py1(py, &self.model.thrust(&u).py()?))
     }
 
-    /// `M = M_RB + M_A`, shape (6, 6).
-    fn mass_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        to_py2(py, self.model.mass_matrix())
-    }
-
-    /// `D` with `D[0, 0] = 0`, shape (6, 6).
-    fn damping_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        to_py2(py, self.model.damping_matrix())
-    }
-
-    /// `G`, shape (6, 6).
-    fn restoring_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        to_py2(py, self.model.restoring_matrix())
-    }
-
-    #[getter]
-    fn mass(&self) -> f64 {
-        self.model.mass()
-    }
-
-    /// `(GM_T, GM_L)` (m).
-    #[getter]
-    fn metacentric_heights(&self) -> (f64, f64) {
-        let g = self.model.metacentric_heights();
-        (g[0], g[1])
-    }
-
     #[getter]
     fn thruster_coefficients<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         to_py1(py, self.model.thruster_coefficients())
@@ -194,39 +169,24 @@ impl Osv {
 }
 
 impl crate::models::Row for Osv {
+    const ENV: &'static [Env] = VESSEL_ENV;
+
     fn repr_string(&self) -> String {
-        let e = self.env();
         let p = self.model.parameters();
         format!(
-            "Osv(length={}, beam={}, draft={}, block_coefficient={}, water_density={}, \
-             gravity={}, current_speed={}, current_direction={})",
+            "Osv(length={}, beam={}, draft={}, block_coefficient={}, {})",
             p.length,
             p.beam,
             p.draft,
             p.block_coefficient,
-            e.water_density,
-            e.gravity,
-            e.current.speed,
-            e.current.direction
+            // The vertical current is not in the `repr` (a surface vessel).
+            env_repr(self.model.environment(), &Self::ENV[..4])
         )
     }
 
-    fn args<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
-        let e = self.env();
+    fn args<'py>(&self, py: Python<'py>) -> Args<'py> {
         let p = self.model.parameters();
-        let args = PyTuple::new(
-            py,
-            [
-                e.water_density,
-                e.gravity,
-                e.current.speed,
-                e.current.direction,
-                e.current.vertical,
-            ],
-        )?;
+        let args = PyTuple::new(py, env_args(py, self.model.environment(), Self::ENV)?)?;
         // Keyword-only parameters travel as the state of a helper: `functools.partial`.
         let kwargs = pyo3::types::PyDict::new(py);
         kwargs.set_item("length", p.length)?;
@@ -259,11 +219,7 @@ impl Osv {
 
     def __new__(
         cls,
-        water_density: float | None = None,
-        gravity: float | None = None,
-        current_speed: float = 0.0,
-        current_direction: float = 0.0,
-        current_vertical: float = 0.0,
+        {environment}
         *,
         length: float | None = None,
         beam: float | None = None,
@@ -282,21 +238,8 @@ impl Osv {
         thruster_x: ArrayLike | None = None,
         thruster_y: ArrayLike | None = None,
     ) -> Osv: ...
-    def speed(self, x: ArrayLike) -> float:
-        """``U = sqrt(u^2 + v^2)`` (m/s)."""
     def thrust(self, u: ArrayLike) -> _F:
         """``[X, Y, 0, 0, 0, N]`` (N, N m), shape (6,)."""
-    def mass_matrix(self) -> _F:
-        """``M = M_RB + M_A``, shape (6, 6)."""
-    def damping_matrix(self) -> _F:
-        """``D`` with ``D[0, 0] = 0``, shape (6, 6)."""
-    def restoring_matrix(self) -> _F:
-        """``G``, shape (6, 6)."""
-    @property
-    def mass(self) -> float: ...
-    @property
-    def metacentric_heights(self) -> tuple[float, float]:
-        """``(GM_T, GM_L)`` (m)."""
     @property
     def thruster_coefficients(self) -> _F:
         """``K_i = T_max,i / n_max,i^2``, shape (4,)."""

@@ -6,14 +6,12 @@
 
 use marine_core::models::remus100::Remus100 as CoreRemus100;
 use marine_core::nalgebra::Vector3;
-use marine_core::{Current, Environment};
-use numpy::{PyArray1, PyArray2};
+use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::convert::{IntoPy, marine_err, scalar, to_py1, to_py2, vector};
-use crate::hydrostatics::environment;
-use crate::models::{FormState, form_state};
+use crate::convert::{IntoPy, to_py1, vector};
+use crate::models::common::{Args, Env, env_args, env_repr, environment, model_methods};
 
 /// The REMUS 100 AUV (see `marine_dynamics.models.remus100`).
 #[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "Remus100", frozen)]
@@ -26,36 +24,27 @@ impl Remus100 {
     pub fn core(&self) -> &CoreRemus100<f64> {
         &self.model
     }
-
-    fn env(&self) -> &Environment<f64> {
-        self.model.environment()
-    }
-
-    /// The `repr` text.
-    pub fn repr_string(&self) -> String {
-        let e = self.env();
-        format!(
-            "Remus100(water_density={}, gravity={}, kinematic_viscosity={}, current_speed={}, \
-             current_direction={}, current_vertical={})",
-            e.water_density,
-            e.gravity,
-            e.kinematic_viscosity,
-            e.current.speed,
-            e.current.direction,
-            e.current.vertical
-        )
-    }
 }
 
-/// A state argument of shape (12,) or (13,).
-type State = FormState<12, 13>;
+model_methods! {
+    impl Remus100 {
+        speed:
+            /// The speed `U = |[u, v, w]|` (m/s) of a 12- or 13-state `x`.
+            forms(12, 13, "[eta; nu]");
+        matrices: [
+            /// `M = M_RB + M_A`, shape (6, 6).
+            mass_matrix,
+        ];
+        getters: [
+            /// `(delta_max, n_max)` (rad, rad/s).
+            input_limits: (f64, f64),
+            /// `W = B` (N).
+            weight: f64,
+            /// `ν` (m²/s) of the environment.
+            kinematic_viscosity: f64 = |m| m.environment().kinematic_viscosity,
+        ];
+    }
 
-fn state(x: &Bound<'_, PyAny>, name: &str) -> PyResult<State> {
-    form_state(x, name, "[eta; nu]")
-}
-
-#[pymethods]
-impl Remus100 {
     #[new]
     #[pyo3(signature = (
         water_density = None,
@@ -74,32 +63,10 @@ impl Remus100 {
         current_direction: f64,
         current_vertical: f64,
     ) -> PyResult<pyo3::PyClassInitializer<Self>> {
-        let mut env = environment(water_density, gravity, kinematic_viscosity)?;
-        env.current = Current {
-            speed: scalar(current_speed, "current_speed")?,
-            direction: scalar(current_direction, "current_direction")?,
-            vertical: scalar(current_vertical, "current_vertical")?,
-        };
-        if current_speed < 0.0 {
-            return Err(marine_err(format!(
-                "current_speed must be >= 0, got {current_speed}"
-            )));
-        }
+        let current = [current_speed, current_direction, current_vertical];
+        let env = environment(water_density, gravity, kinematic_viscosity, current)?;
         let model = CoreRemus100::new(env).py()?;
         Self { model }.init(py)
-    }
-
-    /// The speed `U = |[u, v, w]|` (m/s) of a 12- or 13-state `x`.
-    fn speed(&self, x: &Bound<'_, PyAny>) -> PyResult<f64> {
-        Ok(match state(x, "x")? {
-            FormState::Euler(x) => self.model.speed(&x),
-            FormState::Quaternion(x) => self.model.speed(&x),
-        })
-    }
-
-    /// `M = M_RB + M_A`, shape (6, 6).
-    fn mass_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        to_py2(py, self.model.mass_matrix())
     }
 
     /// `u` saturated to the input limits.
@@ -111,47 +78,28 @@ impl Remus100 {
         let u: Vector3<f64> = vector(u, "u")?;
         Ok(to_py1(py, &self.model.saturate(&u)))
     }
-
-    /// `(delta_max, n_max)` in rad and rad/s.
-    #[getter]
-    fn input_limits(&self) -> (f64, f64) {
-        self.model.input_limits()
-    }
-
-    /// `W = B` (N).
-    #[getter]
-    fn weight(&self) -> f64 {
-        self.model.weight()
-    }
-
-    #[getter]
-    fn kinematic_viscosity(&self) -> f64 {
-        self.env().kinematic_viscosity
-    }
 }
 
 impl crate::models::Row for Remus100 {
+    const ENV: &'static [Env] = &[
+        Env::WaterDensity,
+        Env::Gravity,
+        Env::KinematicViscosity,
+        Env::CurrentSpeed,
+        Env::CurrentDirection,
+        Env::CurrentVertical,
+    ];
+
     fn repr_string(&self) -> String {
-        Remus100::repr_string(self)
+        format!(
+            "Remus100({})",
+            env_repr(self.model.environment(), Self::ENV)
+        )
     }
 
-    fn args<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
-        let e = self.env();
-        let args = PyTuple::new(
-            py,
-            [
-                e.water_density,
-                e.gravity,
-                e.kinematic_viscosity,
-                e.current.speed,
-                e.current.direction,
-                e.current.vertical,
-            ],
-        )?;
-        Ok((args, None))
+    fn args<'py>(&self, py: Python<'py>) -> Args<'py> {
+        let args = env_args(py, self.model.environment(), Self::ENV)?;
+        Ok((PyTuple::new(py, args)?, None))
     }
 }
 
@@ -162,26 +110,9 @@ impl Remus100 {
 
     def __new__(
         cls,
-        water_density: float | None = None,
-        gravity: float | None = None,
-        kinematic_viscosity: float | None = None,
-        current_speed: float = 0.0,
-        current_direction: float = 0.0,
-        current_vertical: float = 0.0,
+        {environment}
     ) -> Remus100: ...
-    def speed(self, x: ArrayLike) -> float:
-        """``U = |[u, v, w]|`` (m/s) of a 12- or 13-state ``x``."""
-    def mass_matrix(self) -> _F:
-        """``M = M_RB + M_A``, shape (6, 6)."""
     def saturate(self, u: ArrayLike) -> _F:
         """``u`` clipped to the input limits, shape (3,)."""
-    @property
-    def input_limits(self) -> tuple[float, float]:
-        """``(delta_max, n_max)`` (rad, rad/s)."""
-    @property
-    def weight(self) -> float:
-        """``W = B`` (N)."""
-    @property
-    def kinematic_viscosity(self) -> float: ...
 "#;
 }

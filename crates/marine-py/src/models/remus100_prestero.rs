@@ -4,14 +4,11 @@
 use marine_core::models::remus100_prestero::{
     Coefficients, Remus100Prestero as CoreRemus100Prestero,
 };
-use marine_core::{Current, Environment};
-use numpy::PyArray2;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::convert::{IntoPy, marine_err, scalar, to_py2};
-use crate::hydrostatics::environment;
-use crate::models::{FormState, form_state};
+use crate::convert::{IntoPy, marine_err};
+use crate::models::common::{Args, Env, env_args, env_repr, environment, model_methods};
 
 /// The names of the two coefficient tables of the thesis: Appendix B (adjusted, the default)
 /// and Tables 4.2/4.3 (unadjusted).
@@ -25,10 +22,6 @@ pub struct Remus100Prestero {
 }
 
 impl Remus100Prestero {
-    fn env(&self) -> &Environment<f64> {
-        self.model.environment()
-    }
-
     /// `"adjusted"` or `"unadjusted"` (the only tables the constructor builds).
     fn table(&self) -> &'static str {
         if *self.model.coefficients() == Coefficients::unadjusted() {
@@ -39,15 +32,21 @@ impl Remus100Prestero {
     }
 }
 
-/// A state argument of shape (12,) or (13,).
-type State = FormState<12, 13>;
+model_methods! {
+    impl Remus100Prestero {
+        speed:
+            /// The speed `U = |[u, v, w]|` (m/s) of a 12- or 13-state `x`.
+            forms(12, 13, "[eta; nu]");
+        matrices: [
+            /// `M = M_RB + M_A`, shape (6, 6).
+            mass_matrix,
+        ];
+        getters: [
+            /// `(m, W, B)` in kg, N, N.
+            mass_weight_buoyancy: (f64, f64, f64),
+        ];
+    }
 
-fn state(x: &Bound<'_, PyAny>, name: &str) -> PyResult<State> {
-    form_state(x, name, "[eta; nu]")
-}
-
-#[pymethods]
-impl Remus100Prestero {
     #[new]
     #[pyo3(signature = (
         gravity = None,
@@ -64,17 +63,8 @@ impl Remus100Prestero {
         current_vertical: f64,
         coefficients: &str,
     ) -> PyResult<pyo3::PyClassInitializer<Self>> {
-        let mut env = environment(None, gravity, None)?;
-        env.current = Current {
-            speed: scalar(current_speed, "current_speed")?,
-            direction: scalar(current_direction, "current_direction")?,
-            vertical: scalar(current_vertical, "current_vertical")?,
-        };
-        if current_speed < 0.0 {
-            return Err(marine_err(format!(
-                "current_speed must be >= 0, got {current_speed}"
-            )));
-        }
+        let current = [current_speed, current_direction, current_vertical];
+        let env = environment(None, gravity, None, current)?;
         let coeff = match coefficients {
             "adjusted" => Coefficients::<f64>::default(),
             "unadjusted" => Coefficients::<f64>::unadjusted(),
@@ -84,66 +74,33 @@ impl Remus100Prestero {
                 )));
             }
         };
-        Self {
-            model: CoreRemus100Prestero::with_coefficients(coeff, env).py()?,
-        }
-        .init(py)
-    }
-
-    /// The speed `U = |[u, v, w]|` (m/s).
-    fn speed(&self, x: &Bound<'_, PyAny>) -> PyResult<f64> {
-        Ok(match state(x, "x")? {
-            FormState::Euler(x) => self.model.speed(&x),
-            FormState::Quaternion(x) => self.model.speed(&x),
-        })
+        let model = CoreRemus100Prestero::with_coefficients(coeff, env).py()?;
+        Self { model }.init(py)
     }
 
     /// `u = sqrt(thrust / -X_uu)` (m/s).
     fn straight_running_speed(&self, thrust: f64) -> PyResult<f64> {
         self.model.straight_running_speed(thrust).py()
     }
-
-    /// `M = M_RB + M_A`, shape (6, 6).
-    fn mass_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        to_py2(py, self.model.mass_matrix())
-    }
-
-    /// `(m, W, B)` in kg, N, N.
-    #[getter]
-    fn mass_weight_buoyancy(&self) -> (f64, f64, f64) {
-        self.model.mass_weight_buoyancy()
-    }
 }
 
 impl crate::models::Row for Remus100Prestero {
+    const ENV: &'static [Env] = &[
+        Env::Gravity,
+        Env::CurrentSpeed,
+        Env::CurrentDirection,
+        Env::CurrentVertical,
+    ];
+
     fn repr_string(&self) -> String {
-        let e = self.env();
-        format!(
-            "Remus100Prestero(gravity={}, current_speed={}, current_direction={}, \
-             current_vertical={}, coefficients='{}')",
-            e.gravity,
-            e.current.speed,
-            e.current.direction,
-            e.current.vertical,
-            self.table()
-        )
+        let env = env_repr(self.model.environment(), Self::ENV);
+        format!("Remus100Prestero({env}, coefficients='{}')", self.table())
     }
 
-    fn args<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
-        let this = self;
-        let e = this.env();
-        let args = (
-            e.gravity,
-            e.current.speed,
-            e.current.direction,
-            e.current.vertical,
-            this.table(),
-        )
-            .into_pyobject(py)?;
-        Ok((args, None))
+    fn args<'py>(&self, py: Python<'py>) -> Args<'py> {
+        let mut args = env_args(py, self.model.environment(), Self::ENV)?;
+        args.push(self.table().into_pyobject(py)?.into_any());
+        Ok((PyTuple::new(py, args)?, None))
     }
 }
 
@@ -154,17 +111,10 @@ impl Remus100Prestero {
 
     def __new__(
         cls,
-        gravity: float | None = None,
-        current_speed: float = 0.0,
-        current_direction: float = 0.0,
-        current_vertical: float = 0.0,
+        {environment}
         coefficients: str = "adjusted",
     ) -> Remus100Prestero: ...
-    def speed(self, x: ArrayLike) -> float: ...
     def straight_running_speed(self, thrust: float) -> float:
         """``sqrt(thrust / -X_uu)`` (m/s)."""
-    def mass_matrix(self) -> _F: ...
-    @property
-    def mass_weight_buoyancy(self) -> tuple[float, float, float]: ...
 "#;
 }

@@ -3,13 +3,12 @@
 //! Only conversions: the physics lives in `marine_core::models::semisub`.
 
 use marine_core::models::semisub::{RigData, Semisub as CoreSemisub};
-use marine_core::{Current, Environment};
-use numpy::{PyArray1, PyArray2};
+use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::convert::{IntoPy, marine_err, scalar, to_py1, to_py2};
-use crate::hydrostatics::environment;
+use crate::convert::{IntoPy, to_py1};
+use crate::models::common::{Args, Env, env_args, environment, model_methods};
 
 /// The semi-submersible (see `marine_dynamics.models.semisub`).
 #[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "Semisub", frozen)]
@@ -18,8 +17,26 @@ pub struct Semisub {
     mss: bool,
 }
 
-#[pymethods]
-impl Semisub {
+model_methods! {
+    impl Semisub {
+        matrices: [
+            /// `M = M_RB + M_A`, shape (6, 6).
+            mass_matrix,
+            /// `M_RB`, shape (6, 6).
+            rigid_body_mass_matrix,
+            /// `M_A`, shape (6, 6).
+            added_mass_matrix,
+            /// `D`, shape (6, 6).
+            damping_matrix,
+            /// `G`, shape (6, 6).
+            restoring_matrix,
+        ];
+        getters: [
+            /// The displaced volume `∇` (m³).
+            displaced_volume: f64,
+        ];
+    }
+
     #[new]
     #[pyo3(signature = (
         mss_rig = false, water_density = None, gravity = None, current_speed = 0.0,
@@ -33,17 +50,8 @@ impl Semisub {
         current_speed: f64,
         current_direction: f64,
     ) -> PyResult<pyo3::PyClassInitializer<Self>> {
-        if current_speed < 0.0 {
-            return Err(marine_err(format!(
-                "current_speed must be >= 0, got {current_speed}"
-            )));
-        }
-        let mut env: Environment<f64> = environment(water_density, gravity, None)?;
-        env.current = Current {
-            speed: scalar(current_speed, "current_speed")?,
-            direction: scalar(current_direction, "current_direction")?,
-            vertical: 0.0,
-        };
+        let current = [current_speed, current_direction, 0.0];
+        let env = environment(water_density, gravity, None, current)?;
         let model = if mss_rig {
             CoreSemisub::mss_rig(env).py()?
         } else {
@@ -54,31 +62,6 @@ impl Semisub {
             mss: mss_rig,
         }
         .init(py)
-    }
-
-    /// `M = M_RB + M_A`, shape (6, 6).
-    fn mass_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        to_py2(py, self.model.mass_matrix())
-    }
-
-    /// `M_RB`, shape (6, 6).
-    fn rigid_body_mass_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        to_py2(py, self.model.rigid_body_mass_matrix())
-    }
-
-    /// `M_A`, shape (6, 6).
-    fn added_mass_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        to_py2(py, self.model.added_mass_matrix())
-    }
-
-    /// `D`, shape (6, 6).
-    fn damping_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        to_py2(py, self.model.damping_matrix())
-    }
-
-    /// `G`, shape (6, 6).
-    fn restoring_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        to_py2(py, self.model.restoring_matrix())
     }
 
     /// `(r_cg, r_cb)` (m), shapes (3,).
@@ -107,14 +90,16 @@ impl Semisub {
         let [a, b, c] = self.model.coupled_natural_periods().py()?;
         Ok((a, b, c))
     }
-
-    #[getter]
-    fn displaced_volume(&self) -> f64 {
-        self.model.displaced_volume()
-    }
 }
 
 impl crate::models::Row for Semisub {
+    const ENV: &'static [Env] = &[
+        Env::WaterDensity,
+        Env::Gravity,
+        Env::CurrentSpeed,
+        Env::CurrentDirection,
+    ];
+
     fn repr_string(&self) -> String {
         format!(
             "Semisub(mss_rig={})",
@@ -122,21 +107,10 @@ impl crate::models::Row for Semisub {
         )
     }
 
-    fn args<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
-        let s = self;
-        let e = s.model.environment();
-        let args = (
-            s.mss,
-            e.water_density,
-            e.gravity,
-            e.current.speed,
-            e.current.direction,
-        )
-            .into_pyobject(py)?;
-        Ok((args, None))
+    fn args<'py>(&self, py: Python<'py>) -> Args<'py> {
+        let mut args = vec![self.mss.into_pyobject(py)?.to_owned().into_any()];
+        args.extend(env_args(py, self.model.environment(), Self::ENV)?);
+        Ok((PyTuple::new(py, args)?, None))
     }
 }
 
@@ -148,21 +122,8 @@ impl Semisub {
     def __new__(
         cls,
         mss_rig: bool = False,
-        water_density: float | None = None,
-        gravity: float | None = None,
-        current_speed: float = 0.0,
-        current_direction: float = 0.0,
+        {environment}
     ) -> Semisub: ...
-    def mass_matrix(self) -> _F:
-        """``M = M_RB + M_A``, shape (6, 6)."""
-    def rigid_body_mass_matrix(self) -> _F:
-        """``M_RB``, shape (6, 6)."""
-    def added_mass_matrix(self) -> _F:
-        """``M_A``, shape (6, 6)."""
-    def damping_matrix(self) -> _F:
-        """``D``, shape (6, 6)."""
-    def restoring_matrix(self) -> _F:
-        """``G``, shape (6, 6)."""
     def centers(self) -> tuple[_F, _F]:
         """``(r_cg, r_cb)`` (m), shapes (3,)."""
     def metacentric_heights(self) -> tuple[float, float]:
@@ -171,7 +132,5 @@ impl Semisub {
         """MSS's periods ``(T_heave, T_roll, T_pitch)`` (s)."""
     def coupled_natural_periods(self) -> tuple[float, float, float]:
         """Undamped coupled periods ``(T_heave, T_roll, T_pitch)`` (s)."""
-    @property
-    def displaced_volume(self) -> float: ...
 "#;
 }

@@ -4,12 +4,14 @@
 
 use marine_core::models::supply::{Supply as CoreSupply, SupplyPropelled as CoreSupplyPropelled};
 use marine_core::nalgebra::SVector;
-use marine_core::{Current, Environment};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::convert::{IntoPy, marine_err, scalar, to_py1, to_py2, vector};
+use crate::convert::{IntoPy, scalar, to_py1, to_py2, vector};
+use crate::models::common::{
+    Args, Env, HORIZONTAL_CURRENT, env_args, env_repr, environment, model_methods,
+};
 
 /// Two numpy matrices.
 type Pair<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>);
@@ -20,8 +22,25 @@ pub struct Supply {
     pub(crate) model: CoreSupply<f64>,
 }
 
-#[pymethods]
-impl Supply {
+model_methods! {
+    impl Supply {
+        speed:
+            /// `U = sqrt(u^2 + v^2)` (m/s).
+            fixed(6);
+        matrices: [
+            /// The mass matrix `M`, shape (3, 3).
+            mass_matrix,
+            /// The damping matrix `D`, shape (3, 3).
+            damping_matrix,
+        ];
+        getters: [
+            /// The length `L` (m).
+            length: f64,
+            /// The mass `m` (kg).
+            mass: f64,
+        ];
+    }
+
     #[new]
     #[pyo3(signature = (current_speed = 0.0, current_direction = 0.0))]
     fn new(
@@ -29,39 +48,9 @@ impl Supply {
         current_speed: f64,
         current_direction: f64,
     ) -> PyResult<pyo3::PyClassInitializer<Self>> {
-        if current_speed < 0.0 {
-            return Err(marine_err(format!(
-                "current_speed must be >= 0, got {current_speed}"
-            )));
-        }
-        let env = Environment {
-            current: Current {
-                speed: scalar(current_speed, "current_speed")?,
-                direction: scalar(current_direction, "current_direction")?,
-                vertical: 0.0,
-            },
-            ..Default::default()
-        };
-        Self {
-            model: CoreSupply::new(env).py()?,
-        }
-        .init(py)
-    }
-
-    /// `U = sqrt(u^2 + v^2)` (m/s).
-    fn speed(&self, x: &Bound<'_, PyAny>) -> PyResult<f64> {
-        let x: SVector<f64, 6> = vector(x, "x")?;
-        Ok(self.model.speed(&x))
-    }
-
-    /// The mass matrix `M`, shape (3, 3).
-    fn mass_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        to_py2(py, self.model.mass_matrix())
-    }
-
-    /// The damping matrix `D`, shape (3, 3).
-    fn damping_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        to_py2(py, self.model.damping_matrix())
+        let env = environment(None, None, None, [current_speed, current_direction, 0.0])?;
+        let model = CoreSupply::new(env).py()?;
+        Self { model }.init(py)
     }
 
     /// `(A, B)` of `x_dot = A(psi) x + B tau`, shapes (6, 6) and (6, 3).
@@ -69,32 +58,6 @@ impl Supply {
         let (a, b) = self.model.linear_system(scalar(psi, "psi")?);
         Ok((to_py2(py, &a), to_py2(py, &b)))
     }
-
-    #[getter]
-    fn length(&self) -> f64 {
-        self.model.length()
-    }
-
-    #[getter]
-    fn mass(&self) -> f64 {
-        self.model.mass()
-    }
-}
-
-fn current_env(current_speed: f64, current_direction: f64) -> PyResult<Environment<f64>> {
-    if current_speed < 0.0 {
-        return Err(marine_err(format!(
-            "current_speed must be >= 0, got {current_speed}"
-        )));
-    }
-    Ok(Environment {
-        current: Current {
-            speed: scalar(current_speed, "current_speed")?,
-            direction: scalar(current_direction, "current_direction")?,
-            vertical: 0.0,
-        },
-        ..Default::default()
-    })
 }
 
 /// The supply vessel with its six propellers (see `marine_dynamics.models.supply_propelled`).
@@ -103,8 +66,14 @@ pub struct SupplyPropelled {
     pub(crate) model: CoreSupplyPropelled<f64>,
 }
 
-#[pymethods]
-impl SupplyPropelled {
+model_methods! {
+    impl SupplyPropelled {
+        matrices: [
+            /// `B K`, shape (3, 6).
+            thrust_matrix,
+        ];
+    }
+
     #[new]
     #[pyo3(signature = (current_speed = 0.0, current_direction = 0.0))]
     fn new(
@@ -112,11 +81,9 @@ impl SupplyPropelled {
         current_speed: f64,
         current_direction: f64,
     ) -> PyResult<pyo3::PyClassInitializer<Self>> {
-        let env = current_env(current_speed, current_direction)?;
-        Self {
-            model: CoreSupplyPropelled::new(env).py()?,
-        }
-        .init(py)
+        let env = environment(None, None, None, [current_speed, current_direction, 0.0])?;
+        let model = CoreSupplyPropelled::new(env).py()?;
+        Self { model }.init(py)
     }
 
     /// `tau = B K (n |n|)` (N, N, N m) for shaft speeds `n` (rad/s), shape (6,).
@@ -127,11 +94,6 @@ impl SupplyPropelled {
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let n: SVector<f64, 6> = vector(n, "n")?;
         Ok(to_py1(py, &self.model.thrust(&n)))
-    }
-
-    /// `B K`, shape (3, 6).
-    fn thrust_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        to_py2(py, self.model.thrust_matrix())
     }
 
     /// The shaft-speed limits (rad/s), shape (6,).
@@ -154,40 +116,29 @@ impl SupplyPropelled {
 }
 
 impl crate::models::Row for Supply {
+    const ENV: &'static [Env] = HORIZONTAL_CURRENT;
+
     fn repr_string(&self) -> String {
-        let c = self.model.environment().current;
-        format!(
-            "Supply(current_speed={}, current_direction={})",
-            c.speed, c.direction
-        )
+        format!("Supply({})", env_repr(self.model.environment(), Self::ENV))
     }
 
-    fn args<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
-        let c = self.model.environment().current;
-        let args = (c.speed, c.direction).into_pyobject(py)?;
-        Ok((args, None))
+    fn args<'py>(&self, py: Python<'py>) -> Args<'py> {
+        let args = env_args(py, self.model.environment(), Self::ENV)?;
+        Ok((PyTuple::new(py, args)?, None))
     }
 }
 
 impl crate::models::Row for SupplyPropelled {
+    const ENV: &'static [Env] = HORIZONTAL_CURRENT;
+
     fn repr_string(&self) -> String {
-        let c = self.model.vessel().environment().current;
-        format!(
-            "SupplyPropelled(current_speed={}, current_direction={})",
-            c.speed, c.direction
-        )
+        let env = env_repr(self.model.vessel().environment(), Self::ENV);
+        format!("SupplyPropelled({env})")
     }
 
-    fn args<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
-        let c = self.model.vessel().environment().current;
-        let args = (c.speed, c.direction).into_pyobject(py)?;
-        Ok((args, None))
+    fn args<'py>(&self, py: Python<'py>) -> Args<'py> {
+        let args = env_args(py, self.model.vessel().environment(), Self::ENV)?;
+        Ok((PyTuple::new(py, args)?, None))
     }
 }
 
@@ -196,19 +147,12 @@ impl Supply {
     pub const STUB: &str = r#"
     """The supply vessel DP model (see ``marine_dynamics.models.supply``); pickles."""
 
-    def __new__(cls, current_speed: float = 0.0, current_direction: float = 0.0) -> Supply: ...
-    def speed(self, x: ArrayLike) -> float:
-        """``U = sqrt(u^2 + v^2)`` (m/s)."""
-    def mass_matrix(self) -> _F:
-        """The mass matrix ``M``, shape (3, 3)."""
-    def damping_matrix(self) -> _F:
-        """The damping matrix ``D``, shape (3, 3)."""
+    def __new__(
+        cls,
+        {environment}
+    ) -> Supply: ...
     def linear_system(self, psi: float) -> tuple[_F, _F]:
         """``(A, B)`` of ``x_dot = A(psi) x + B tau``, shapes (6, 6) and (6, 3)."""
-    @property
-    def length(self) -> float: ...
-    @property
-    def mass(self) -> float: ...
 "#;
 }
 
@@ -218,12 +162,11 @@ impl SupplyPropelled {
     """The supply vessel with six propellers (see ``marine_dynamics.models.supply_propelled``)."""
 
     def __new__(
-        cls, current_speed: float = 0.0, current_direction: float = 0.0
+        cls,
+        {environment}
     ) -> SupplyPropelled: ...
     def thrust(self, n: ArrayLike) -> _F:
         """``tau = B K (n |n|)`` (N, N, N m) for shaft speeds ``n`` (rad/s)."""
-    def thrust_matrix(self) -> _F:
-        """``B K``, shape (3, 6)."""
     @property
     def shaft_limits(self) -> _F: ...
     @property

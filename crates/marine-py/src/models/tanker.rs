@@ -4,11 +4,11 @@
 
 use marine_core::Environment;
 use marine_core::models::tanker::{self, Tanker as CoreTanker};
-use marine_core::nalgebra::SVector;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::convert::{IntoPy, marine_err, vector};
+use crate::convert::{IntoPy, marine_err};
+use crate::models::common::{Args, model_methods};
 
 /// The Esso 190 000 dwt tanker (see `marine_dynamics.models.tanker`).
 #[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "Tanker", frozen)]
@@ -16,8 +16,29 @@ pub struct Tanker {
     pub(crate) model: CoreTanker<f64>,
 }
 
-#[pymethods]
-impl Tanker {
+model_methods! {
+    impl Tanker {
+        speed:
+            /// `U = sqrt(u^2 + v^2)` (m/s).
+            fixed(8);
+        getters: [
+            /// The water depth `h` (m; `inf` for deep water).
+            water_depth: f64 = |m| m.environment().water_depth,
+            /// `z = T / (h - T)` (0 in deep water).
+            depth_parameter: f64,
+            /// The length `L` (m).
+            length: f64,
+            /// The draft `T` (m).
+            draft: f64 = |_m| tanker::DRAFT,
+            /// The rudder limit (rad).
+            max_rudder_angle: f64,
+            /// The rudder rate limit (rad/s).
+            max_rudder_rate: f64,
+            /// The shaft-speed limit (rad/s).
+            max_shaft_speed: f64,
+        ];
+    }
+
     #[new]
     #[pyo3(signature = (water_depth = f64::INFINITY))]
     fn new(py: Python<'_>, water_depth: f64) -> PyResult<pyo3::PyClassInitializer<Self>> {
@@ -28,69 +49,20 @@ impl Tanker {
             water_depth,
             ..Default::default()
         };
-        Self {
-            model: CoreTanker::new(env).py()?,
-        }
-        .init(py)
-    }
-
-    /// `U = sqrt(u^2 + v^2)` (m/s).
-    fn speed(&self, x: &Bound<'_, PyAny>) -> PyResult<f64> {
-        let x: SVector<f64, 8> = vector(x, "x")?;
-        Ok(self.model.speed(&x))
-    }
-
-    #[getter]
-    fn water_depth(&self) -> f64 {
-        self.model.environment().water_depth
-    }
-
-    /// `z = T / (h - T)` (0 in deep water).
-    #[getter]
-    fn depth_parameter(&self) -> f64 {
-        self.model.depth_parameter()
-    }
-
-    #[getter]
-    fn length(&self) -> f64 {
-        self.model.length()
-    }
-
-    #[getter]
-    fn draft(&self) -> f64 {
-        tanker::DRAFT
-    }
-
-    #[getter]
-    fn max_rudder_angle(&self) -> f64 {
-        self.model.max_rudder_angle()
-    }
-
-    #[getter]
-    fn max_rudder_rate(&self) -> f64 {
-        self.model.max_rudder_rate()
-    }
-
-    #[getter]
-    fn max_shaft_speed(&self) -> f64 {
-        self.model.max_shaft_speed()
+        let model = CoreTanker::new(env).py()?;
+        Self { model }.init(py)
     }
 }
 
 impl crate::models::Row for Tanker {
     fn repr_string(&self) -> String {
-        format!(
-            "Tanker(water_depth={})",
-            self.model.environment().water_depth
-        )
+        let h = self.model.environment().water_depth;
+        format!("Tanker(water_depth={h})")
     }
 
-    fn args<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
-        let args = (self.model.environment().water_depth,).into_pyobject(py)?;
-        Ok((args, None))
+    fn args<'py>(&self, py: Python<'py>) -> Args<'py> {
+        let h = self.model.environment().water_depth;
+        Ok((PyTuple::new(py, [h])?, None))
     }
 }
 
@@ -100,22 +72,5 @@ impl Tanker {
     """The Van Berlekom & Goddard tanker (see ``marine_dynamics.models.tanker``); pickles."""
 
     def __new__(cls, water_depth: float = ...) -> Tanker: ...
-    def speed(self, x: ArrayLike) -> float:
-        """``U = sqrt(u^2 + v^2)`` (m/s)."""
-    @property
-    def water_depth(self) -> float: ...
-    @property
-    def depth_parameter(self) -> float:
-        """``z = T / (h - T)`` (0 in deep water)."""
-    @property
-    def length(self) -> float: ...
-    @property
-    def draft(self) -> float: ...
-    @property
-    def max_rudder_angle(self) -> float: ...
-    @property
-    def max_rudder_rate(self) -> float: ...
-    @property
-    def max_shaft_speed(self) -> float: ...
 "#;
 }

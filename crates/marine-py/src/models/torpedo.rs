@@ -7,14 +7,14 @@
 use marine_core::actuators::{Fin, FirstOrderLag};
 use marine_core::models::torpedo::Torpedo as CoreTorpedo;
 use marine_core::nalgebra::{SMatrix, Vector3};
-use marine_core::{Current, Environment};
 use numpy::PyArray2;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::convert::{IntoPy, marine_err, matrix, scalar, to_py2};
-use crate::hydrostatics::environment;
-use crate::models::{FormState, form_state};
+use crate::convert::{IntoPy, marine_err, matrix, to_py2};
+use crate::models::common::{
+    Args, Env, VESSEL_ENV, env_args, env_repr, environment, model_methods,
+};
 
 /// The torpedo AUV (see `marine_dynamics.models.torpedo`).
 #[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "Torpedo", frozen)]
@@ -23,10 +23,6 @@ pub struct Torpedo {
 }
 
 impl Torpedo {
-    fn env(&self) -> &Environment<f64> {
-        self.model.environment()
-    }
-
     fn fin_table(&self) -> SMatrix<f64, 4, 7> {
         let mut t = SMatrix::<f64, 4, 7>::zeros();
         for (i, f) in self.model.fins().iter().enumerate() {
@@ -48,15 +44,27 @@ impl Torpedo {
     }
 }
 
-/// A state argument of shape (17,) or (18,).
-type State = FormState<17, 18>;
+model_methods! {
+    impl Torpedo {
+        speed:
+            /// The speed over ground `U = |[u, v, w]|` (m/s) of a 17- or 18-state `x`.
+            forms(17, 18, "[eta; nu; delta1..4; n]");
+        matrices: [
+            /// `M = M_RB + M_A`, shape (6, 6).
+            mass_matrix,
+        ];
+        getters: [
+            /// `(time_constant, limit)` of the fin servos (s, rad).
+            fin_servo: (f64, f64) = |m| (m.fin_servo().time_constant(), m.fin_servo().limits().1),
+            /// `(time_constant, n_max)` of the shaft dynamics (s, rad/s).
+            shaft_dynamics: (f64, f64) = |m| {
+                (m.shaft_dynamics().time_constant(), m.shaft_dynamics().limits().1)
+            },
+            /// `W = B` (N).
+            weight: f64,
+        ];
+    }
 
-fn state(x: &Bound<'_, PyAny>, name: &str) -> PyResult<State> {
-    form_state(x, name, "[eta; nu; delta1..4; n]")
-}
-
-#[pymethods]
-impl Torpedo {
     #[new]
     #[pyo3(signature = (
         water_density = None,
@@ -82,17 +90,8 @@ impl Torpedo {
         fin_limit: Option<f64>,
         shaft_time_constant: f64,
     ) -> PyResult<pyo3::PyClassInitializer<Self>> {
-        let mut env = environment(water_density, gravity, None)?;
-        if current_speed < 0.0 {
-            return Err(marine_err(format!(
-                "current_speed must be >= 0, got {current_speed}"
-            )));
-        }
-        env.current = Current {
-            speed: scalar(current_speed, "current_speed")?,
-            direction: scalar(current_direction, "current_direction")?,
-            vertical: scalar(current_vertical, "current_vertical")?,
-        };
+        let current = [current_speed, current_direction, current_vertical];
+        let env = environment(water_density, gravity, None, current)?;
         let model = match fins {
             None => CoreTorpedo::new(env).py()?,
             Some(obj) => {
@@ -125,86 +124,43 @@ impl Torpedo {
         .init(py)
     }
 
-    /// The speed over ground `U = |[u, v, w]|` (m/s) of a 17- or 18-state `x`.
-    fn speed(&self, x: &Bound<'_, PyAny>) -> PyResult<f64> {
-        Ok(match state(x, "x")? {
-            FormState::Euler(x) => self.model.speed(&x),
-            FormState::Quaternion(x) => self.model.speed(&x),
-        })
-    }
-
-    /// `M = M_RB + M_A`, shape (6, 6).
-    fn mass_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        to_py2(py, self.model.mass_matrix())
-    }
-
     /// The fins, shape (4, 7): rows `[area, cl_delta, drag_factor, x, y, z, roll_angle]`.
     #[getter]
     fn fins<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
         to_py2(py, &self.fin_table())
     }
-
-    /// `(time_constant, limit)` of the fin servos (s, rad).
-    #[getter]
-    fn fin_servo(&self) -> (f64, f64) {
-        let s = self.model.fin_servo();
-        (s.time_constant(), s.limits().1)
-    }
-
-    /// `(time_constant, n_max)` of the shaft dynamics (s, rad/s).
-    #[getter]
-    fn shaft_dynamics(&self) -> (f64, f64) {
-        let s = self.model.shaft_dynamics();
-        (s.time_constant(), s.limits().1)
-    }
-
-    /// `W = B` (N).
-    #[getter]
-    fn weight(&self) -> f64 {
-        self.model.weight()
-    }
 }
 
 impl crate::models::Row for Torpedo {
+    const ENV: &'static [Env] = VESSEL_ENV;
+
     fn repr_string(&self) -> String {
-        let e = self.env();
+        let (servo, shaft) = (self.model.fin_servo(), self.model.shaft_dynamics());
         format!(
-            "Torpedo(water_density={}, gravity={}, current_speed={}, current_direction={}, \
-             current_vertical={}, fin_time_constant={}, fin_limit={}, shaft_time_constant={})",
-            e.water_density,
-            e.gravity,
-            e.current.speed,
-            e.current.direction,
-            e.current.vertical,
-            self.model.fin_servo().time_constant(),
-            self.model.fin_servo().limits().1,
-            self.model.shaft_dynamics().time_constant()
+            "Torpedo({}, fin_time_constant={}, fin_limit={}, shaft_time_constant={})",
+            env_repr(self.model.environment(), Self::ENV),
+            servo.time_constant(),
+            servo.limits().1,
+            shaft.time_constant()
         )
     }
 
-    fn args<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(Bound<'py, PyTuple>, Option<Bound<'py, pyo3::types::PyDict>>)> {
-        let s = self;
-        let e = s.env();
-        let t = s.fin_table();
+    fn args<'py>(&self, py: Python<'py>) -> Args<'py> {
+        let t = self.fin_table();
         let rows: Vec<Vec<f64>> = (0..4)
             .map(|i| (0..7).map(|j| t[(i, j)]).collect())
             .collect();
-        let args = (
-            e.water_density,
-            e.gravity,
-            e.current.speed,
-            e.current.direction,
-            e.current.vertical,
-            rows,
-            s.model.fin_servo().time_constant(),
-            s.model.fin_servo().limits().1,
-            s.model.shaft_dynamics().time_constant(),
-        )
-            .into_pyobject(py)?;
-        Ok((args, None))
+        let (servo, shaft) = (self.model.fin_servo(), self.model.shaft_dynamics());
+        let mut args = env_args(py, self.model.environment(), Self::ENV)?;
+        args.push(rows.into_pyobject(py)?.into_any());
+        for v in [
+            servo.time_constant(),
+            servo.limits().1,
+            shaft.time_constant(),
+        ] {
+            args.push(v.into_pyobject(py)?.into_any());
+        }
+        Ok((PyTuple::new(py, args)?, None))
     }
 }
 
@@ -215,31 +171,14 @@ impl Torpedo {
 
     def __new__(
         cls,
-        water_density: float | None = None,
-        gravity: float | None = None,
-        current_speed: float = 0.0,
-        current_direction: float = 0.0,
-        current_vertical: float = 0.0,
+        {environment}
         fins: ArrayLike | None = None,
         fin_time_constant: float = 0.1,
         fin_limit: float | None = None,
         shaft_time_constant: float = 0.1,
     ) -> Torpedo: ...
-    def speed(self, x: ArrayLike) -> float:
-        """``U = |[u, v, w]|`` (m/s) of a 17- or 18-state ``x``."""
-    def mass_matrix(self) -> _F:
-        """``M = M_RB + M_A``, shape (6, 6)."""
     @property
     def fins(self) -> _F:
         """Shape (4, 7): ``[area, cl_delta, drag_factor, x, y, z, roll_angle]`` per fin."""
-    @property
-    def fin_servo(self) -> tuple[float, float]:
-        """``(time_constant, limit)`` (s, rad)."""
-    @property
-    def shaft_dynamics(self) -> tuple[float, float]:
-        """``(time_constant, n_max)`` (s, rad/s)."""
-    @property
-    def weight(self) -> float:
-        """``W = B`` (N)."""
 "#;
 }
