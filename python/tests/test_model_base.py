@@ -417,3 +417,20 @@ def test_bad_external_forces_raise_naming_w(m: md.Model) -> None:
         md.Model.derivative(m, x, u, w=np.array(["a"] * 6))
     with pytest.raises(MarineError, match="w"):
         md.Model.derivative(m, x, u, w=np.zeros(6, dtype=complex))
+
+
+def test_craft_derivative_adds_w_to_tau() -> None:
+    """``Craft.derivative(x, tau, w=w)`` is the derivative under ``tau + w``, as the base
+    class's ``derivative`` of the craft."""
+    craft = md.Craft.from_toml(EXAMPLES / "auv.toml")
+    tau = np.array([10.0, 1.0, 0.5, 0.1, 0.2, 0.3])
+    w = np.array([-3.0, 2.0, 1.0, 0.05, -0.1, 0.2])
+    for form in craft.attitude_forms:
+        x = _state(craft, form)
+        forced = craft.derivative(x, tau, w=w)
+        np.testing.assert_allclose(forced, craft.derivative(x, tau + w), rtol=1e-15, atol=0)
+        np.testing.assert_allclose(
+            forced, md.Model.derivative(craft, x, tau, w=w), rtol=1e-12, atol=1e-14
+        )
+    with pytest.raises(MarineError, match=r"w must have shape \(6,\)"):
+        craft.derivative(_state(craft), tau, w=np.zeros(2))

@@ -2,7 +2,8 @@
 
 The table (``crates/marine-py/src/models/mod.rs``, exported as ``_native._model_table()``) lists
 the base class ``Model`` and every model class with the stub text of its own members, its
-constructor's environment keywords (written where the text says ``{environment}``) and the
+constructor's environment keywords (written where the text says ``{environment}``, or as the
+whole ``__new__`` where it says ``{__new__}``) and the
 members its ``model_methods!`` block writes (``speed``, matrices, getters; their docstrings are
 the Rust doc comments). This script writes the classes between the marker comments of
 ``_native.pyi``; with ``--check`` it writes nothing and exits with status 1 when the committed
@@ -23,7 +24,8 @@ from pathlib import Path
 BEGIN = "# <generated: models> (python/tools/gen_stubs.py; edit the model table, not this block)"
 END = "# </generated: models>"
 STUB = Path(__file__).resolve().parents[1] / "marine_dynamics" / "_native.pyi"
-ENVIRONMENT = "{environment}"
+ENVIRONMENT = "{environment}"  # the environment keywords, inside a ``__new__``
+CONSTRUCTOR = "{__new__}"  # a ``__new__`` that takes only the environment keywords
 # The Rust types of generated getters and their Python types.
 PY_TYPES = {
     "f64": "float",
@@ -60,11 +62,16 @@ def _member(kind: str, name: str, ty: str, doc: str) -> list[str]:
 
 def _body(row: dict) -> str:
     """A class's stub text with its environment keywords and generated members."""
+    params = [f"{param}," for _, param in row["environment"]]
     lines = []
     for line in row["stub"].strip("\n").splitlines():
+        indent = line[: len(line) - len(line.lstrip())]
         if line.strip() == ENVIRONMENT:
-            indent = line[: len(line) - len(line.lstrip())]
-            lines += [f"{indent}{param}," for _, param in row["environment"]]
+            lines += [indent + p for p in params]
+        elif line.strip() == CONSTRUCTOR:
+            inner = indent + "    "
+            lines += [f"{indent}def __new__(", f"{inner}cls,", *(inner + p for p in params)]
+            lines.append(f"{indent}) -> {row['class']}: ...")
         else:
             lines.append(line)
     for member in row["members"]:

@@ -3,9 +3,10 @@
 //! A `Model` holds the core model erased to [`marine_core::model::DynModel`] in each of its
 //! attitude forms (`"euler"` first, then `"quaternion"` or `"maneuvering"` where the model has
 //! them), the text of its `repr` and the arguments that rebuild it. Everything common to the
-//! library models lives here once: `derivative(x, u, t=0)`, state and input names with units,
-//! roles, limits, signs, `n_x`/`n_u`, `__repr__` and `__reduce__`. Each library model is a
-//! subclass generated from one row of the table in [`crate::models`].
+//! library models lives here once: `derivative(x, u, t=0, w=None)` (`w`: an external
+//! generalised force), state and input names with units, roles, limits, signs, `n_x`/`n_u`,
+//! `__repr__` and `__reduce__`. Each library model is a subclass generated from one row of the
+//! table in [`crate::models`].
 
 use std::sync::Arc;
 

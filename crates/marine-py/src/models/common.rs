@@ -247,3 +247,38 @@ macro_rules! model_methods {
 }
 
 pub(crate) use model_methods;
+
+/// The [`crate::models::Row`] of a class whose constructor takes only environment keywords
+/// `$env` (a `&[Env]`): `repr` `Class(water_density=…, …)` and the keyword values as `args`.
+/// `|m| …` reads the environment from the core model `m` (default `m.environment()`); the
+/// stub's `__new__` is generated from `$env` (write `{__new__}` in the class's `STUB`).
+macro_rules! env_row {
+    ($class:ident, $env:expr) => {
+        env_row!($class, $env, |m| m.environment());
+    };
+    ($class:ident, $env:expr, |$m:ident| $get:expr) => {
+        impl $class {
+            /// The environment of the core model.
+            fn env(&self) -> &marine_core::Environment<f64> {
+                let $m = &self.model;
+                $get
+            }
+        }
+
+        impl crate::models::Row for $class {
+            const ENV: &'static [crate::models::common::Env] = $env;
+
+            fn repr_string(&self) -> String {
+                let env = crate::models::common::env_repr(self.env(), Self::ENV);
+                format!("{}({env})", stringify!($class))
+            }
+
+            fn args<'py>(&self, py: Python<'py>) -> crate::models::common::Args<'py> {
+                let args = crate::models::common::env_args(py, self.env(), Self::ENV)?;
+                Ok((pyo3::types::PyTuple::new(py, args)?, None))
+            }
+        }
+    };
+}
+
+pub(crate) use env_row;

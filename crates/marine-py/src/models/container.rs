@@ -10,7 +10,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
 use crate::convert::{IntoPy, scalar, to_py1, to_py2};
-use crate::models::common::{Args, Env, env_args, env_repr, environment, model_methods};
+use crate::models::common::{Args, Env, env_row, environment, model_methods};
 
 type Py1<'py> = Bound<'py, PyArray1<f64>>;
 type Py2<'py> = Bound<'py, PyArray2<f64>>;
@@ -96,21 +96,7 @@ model_methods! {
     }
 }
 
-impl crate::models::Row for Container {
-    const ENV: &'static [Env] = &[Env::Gravity];
-
-    fn repr_string(&self) -> String {
-        format!(
-            "Container({})",
-            env_repr(self.model.environment(), Self::ENV)
-        )
-    }
-
-    fn args<'py>(&self, py: Python<'py>) -> Args<'py> {
-        let args = env_args(py, self.model.environment(), Self::ENV)?;
-        Ok((PyTuple::new(py, args)?, None))
-    }
-}
+env_row!(Container, &[Env::Gravity]);
 
 impl crate::models::Row for LinearContainer {
     fn repr_string(&self) -> String {
@@ -127,10 +113,7 @@ impl Container {
     pub const STUB: &str = r#"
     """The Son & Nomoto container ship (see ``marine_dynamics.models.container``); pickles."""
 
-    def __new__(
-        cls,
-        {environment}
-    ) -> Container: ...
+    {__new__}
 "#;
 }
 

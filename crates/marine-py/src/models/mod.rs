@@ -2,10 +2,15 @@
 //!
 //! ## How a model is bound
 //! 1. A frozen `#[pyclass(extends = Model)]` in its own file (`models/<name>.rs`) owns the core
-//!    model (`f64`) in a field `model`, implements [`Row`] (its `repr` text and the arguments
-//!    that rebuild it) and has a `#[new]` that ends in `Self { model }.init(py)`; its own
-//!    `#[pymethods]` hold only what is specific to it (mass matrix, limits, …) and its
-//!    `STUB` text lists them for `_native.pyi`.
+//!    model (`f64`) in a field `model`, implements [`Row`] (its `repr` text, the arguments
+//!    that rebuild it and its environment keywords; [`common::env_row!`] writes it for a
+//!    constructor of environment keywords only) and has a `#[new]` that builds the
+//!    environment with [`common::environment`] and ends in `Self { model }.init(py)`. Its
+//!    [`common::model_methods!`] block writes the plain members (`speed`, matrices, scalar
+//!    getters) from one line each and holds what is specific to it; its `STUB` text lists only
+//!    the latter for `_native.pyi` (the generator adds the environment keywords where it says
+//!    `{environment}`, a whole environment-only `__new__` where it says `{__new__}`, and the
+//!    generated members).
 //! 2. One row in [`model_table!`] below names the class and its attitude forms with their
 //!    sizes. Everything common — `derivative`, names, units, roles, limits, `__repr__`,
 //!    `__reduce__`, the `Simulator`, trials, trim and linearisation — comes from the base

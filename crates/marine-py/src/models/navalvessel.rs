@@ -4,10 +4,9 @@
 
 use marine_core::models::navalvessel::NavalVessel as CoreNavalVessel;
 use pyo3::prelude::*;
-use pyo3::types::PyTuple;
 
 use crate::convert::IntoPy;
-use crate::models::common::{Args, Env, env_args, env_repr, environment, model_methods};
+use crate::models::common::{Env, env_row, environment, model_methods};
 
 /// The naval vessel (see `marine_dynamics.models.navalvessel`).
 #[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "NavalVessel", frozen)]
@@ -47,28 +46,13 @@ model_methods! {
     }
 }
 
-impl crate::models::Row for NavalVessel {
-    const ENV: &'static [Env] = &[Env::WaterDensity, Env::Gravity];
-
-    fn repr_string(&self) -> String {
-        let env = env_repr(self.model.environment(), Self::ENV);
-        format!("NavalVessel({env})")
-    }
-
-    fn args<'py>(&self, py: Python<'py>) -> Args<'py> {
-        let args = env_args(py, self.model.environment(), Self::ENV)?;
-        Ok((PyTuple::new(py, args)?, None))
-    }
-}
+env_row!(NavalVessel, &[Env::WaterDensity, Env::Gravity]);
 
 impl NavalVessel {
     /// The stub of this class's own members in `_native.pyi` (see `python/tools/gen_stubs.py`).
     pub const STUB: &str = r#"
     """The naval vessel (see ``marine_dynamics.models.navalvessel``); pickles."""
 
-    def __new__(
-        cls,
-        {environment}
-    ) -> NavalVessel: ...
+    {__new__}
 "#;
 }

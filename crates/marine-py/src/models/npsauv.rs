@@ -7,12 +7,9 @@ use marine_core::models::npsauv::NpsAuv as CoreNpsAuv;
 use marine_core::nalgebra::SVector;
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
-use pyo3::types::PyTuple;
 
 use crate::convert::{IntoPy, to_py1, to_py2, vector};
-use crate::models::common::{
-    Args, Env, VESSEL_ENV, env_args, env_repr, environment, model_methods,
-};
+use crate::models::common::{VESSEL_ENV, env_row, environment, model_methods};
 
 /// The NPS AUV II (see `marine_dynamics.models.npsauv`).
 #[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "NpsAuv", frozen)]
@@ -79,28 +76,14 @@ model_methods! {
     }
 }
 
-impl crate::models::Row for NpsAuv {
-    const ENV: &'static [Env] = VESSEL_ENV;
-
-    fn repr_string(&self) -> String {
-        format!("NpsAuv({})", env_repr(self.model.environment(), Self::ENV))
-    }
-
-    fn args<'py>(&self, py: Python<'py>) -> Args<'py> {
-        let args = env_args(py, self.model.environment(), Self::ENV)?;
-        Ok((PyTuple::new(py, args)?, None))
-    }
-}
+env_row!(NpsAuv, VESSEL_ENV);
 
 impl NpsAuv {
     /// The stub of this class's own members in `_native.pyi` (see `python/tools/gen_stubs.py`).
     pub const STUB: &str = r#"
     """The NPS AUV II (see ``marine_dynamics.models.npsauv``); immutable, pickles."""
 
-    def __new__(
-        cls,
-        {environment}
-    ) -> NpsAuv: ...
+    {__new__}
     def pitch_yaw_input_matrix(self) -> _F:
         """MSS's ``B_delta``, shape (2, 4)."""
     def saturate(self, delta: ArrayLike) -> _F:

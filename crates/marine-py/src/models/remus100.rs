@@ -8,10 +8,9 @@ use marine_core::models::remus100::Remus100 as CoreRemus100;
 use marine_core::nalgebra::Vector3;
 use numpy::PyArray1;
 use pyo3::prelude::*;
-use pyo3::types::PyTuple;
 
 use crate::convert::{IntoPy, to_py1, vector};
-use crate::models::common::{Args, Env, env_args, env_repr, environment, model_methods};
+use crate::models::common::{Env, env_row, environment, model_methods};
 
 /// The REMUS 100 AUV (see `marine_dynamics.models.remus100`).
 #[pyclass(extends = crate::model::Model, module = "marine_dynamics._native", name = "Remus100", frozen)]
@@ -80,38 +79,24 @@ model_methods! {
     }
 }
 
-impl crate::models::Row for Remus100 {
-    const ENV: &'static [Env] = &[
+env_row!(
+    Remus100,
+    &[
         Env::WaterDensity,
         Env::Gravity,
         Env::KinematicViscosity,
         Env::CurrentSpeed,
         Env::CurrentDirection,
         Env::CurrentVertical,
-    ];
-
-    fn repr_string(&self) -> String {
-        format!(
-            "Remus100({})",
-            env_repr(self.model.environment(), Self::ENV)
-        )
-    }
-
-    fn args<'py>(&self, py: Python<'py>) -> Args<'py> {
-        let args = env_args(py, self.model.environment(), Self::ENV)?;
-        Ok((PyTuple::new(py, args)?, None))
-    }
-}
+    ]
+);
 
 impl Remus100 {
     /// The stub of this class's own members in `_native.pyi` (see `python/tools/gen_stubs.py`).
     pub const STUB: &str = r#"
     """The REMUS 100 AUV (see ``marine_dynamics.models.remus100``); immutable, pickles."""
 
-    def __new__(
-        cls,
-        {environment}
-    ) -> Remus100: ...
+    {__new__}
     def saturate(self, u: ArrayLike) -> _F:
         """``u`` clipped to the input limits, shape (3,)."""
 "#;

@@ -6,12 +6,9 @@ use marine_core::models::supply::{Supply as CoreSupply, SupplyPropelled as CoreS
 use marine_core::nalgebra::SVector;
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
-use pyo3::types::PyTuple;
 
 use crate::convert::{IntoPy, scalar, to_py1, to_py2, vector};
-use crate::models::common::{
-    Args, Env, HORIZONTAL_CURRENT, env_args, env_repr, environment, model_methods,
-};
+use crate::models::common::{HORIZONTAL_CURRENT, env_row, environment, model_methods};
 
 /// Two numpy matrices.
 type Pair<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>);
@@ -115,42 +112,18 @@ model_methods! {
     }
 }
 
-impl crate::models::Row for Supply {
-    const ENV: &'static [Env] = HORIZONTAL_CURRENT;
+env_row!(Supply, HORIZONTAL_CURRENT);
 
-    fn repr_string(&self) -> String {
-        format!("Supply({})", env_repr(self.model.environment(), Self::ENV))
-    }
-
-    fn args<'py>(&self, py: Python<'py>) -> Args<'py> {
-        let args = env_args(py, self.model.environment(), Self::ENV)?;
-        Ok((PyTuple::new(py, args)?, None))
-    }
-}
-
-impl crate::models::Row for SupplyPropelled {
-    const ENV: &'static [Env] = HORIZONTAL_CURRENT;
-
-    fn repr_string(&self) -> String {
-        let env = env_repr(self.model.vessel().environment(), Self::ENV);
-        format!("SupplyPropelled({env})")
-    }
-
-    fn args<'py>(&self, py: Python<'py>) -> Args<'py> {
-        let args = env_args(py, self.model.vessel().environment(), Self::ENV)?;
-        Ok((PyTuple::new(py, args)?, None))
-    }
-}
+env_row!(SupplyPropelled, HORIZONTAL_CURRENT, |m| m
+    .vessel()
+    .environment());
 
 impl Supply {
     /// The stub of this class's own members in `_native.pyi` (see `python/tools/gen_stubs.py`).
     pub const STUB: &str = r#"
     """The supply vessel DP model (see ``marine_dynamics.models.supply``); pickles."""
 
-    def __new__(
-        cls,
-        {environment}
-    ) -> Supply: ...
+    {__new__}
     def linear_system(self, psi: float) -> tuple[_F, _F]:
         """``(A, B)`` of ``x_dot = A(psi) x + B tau``, shapes (6, 6) and (6, 3)."""
 "#;
@@ -161,10 +134,7 @@ impl SupplyPropelled {
     pub const STUB: &str = r#"
     """The supply vessel with six propellers (see ``marine_dynamics.models.supply_propelled``)."""
 
-    def __new__(
-        cls,
-        {environment}
-    ) -> SupplyPropelled: ...
+    {__new__}
     def thrust(self, n: ArrayLike) -> _F:
         """``tau = B K (n |n|)`` (N, N, N m) for shaft speeds ``n`` (rad/s)."""
     @property
