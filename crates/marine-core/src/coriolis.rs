@@ -25,9 +25,9 @@ use crate::real::{Real, cst};
 
 /// The two halves of the momentum `∂T/∂ν = M_s ν` of the symmetric part `M_s = (M + Mᵀ)/2`:
 /// `(M₁₁ν₁ + M₁₂ν₂, M₂₁ν₁ + M₂₂ν₂)` (N·s, N·m·s).
-#[inline]
+#[inline(always)]
 fn momentum<T: Real>(m: &Matrix6<T>, nu: &Vector6<T>) -> (Vector3<T>, Vector3<T>) {
-    split((m * nu + m.tr_mul(nu)) * cst::<T>(0.5))
+    split((crate::math::mul6(m, nu) + crate::math::tr_mul6(m, nu)) * cst::<T>(0.5))
 }
 
 #[inline]
@@ -130,6 +130,7 @@ pub fn from_mass_matrix<T: Real>(m: &Matrix6<T>, nu: &Vector6<T>) -> Matrix6<T> 
 /// let nu = Vector6::new(1.5, 0.1, 0.05, 0.02, -0.03, 0.1);
 /// approx::assert_relative_eq!(coriolis::force(&m, &nu), coriolis::from_mass_matrix(&m, &nu) * nu, epsilon = 1e-12);
 /// ```
+#[inline]
 pub fn force<T: Real>(m: &Matrix6<T>, nu: &Vector6<T>) -> Vector6<T> {
     let (a, b) = momentum(m, nu);
     kirchhoff_terms(&a, &b, nu)

@@ -288,7 +288,7 @@ impl<T: Real> Propeller<T> {
 
     /// The generalised force of the thrust, `τ = (1 − t) T [e; r × e]` (N, N·m), and the shaft
     /// torque `Q` (N·m) at shaft speed `n` (rad/s) and speed `U` (m/s).
-    #[inline]
+    #[inline(always)]
     pub fn force(&self, n: T, speed: T, env: &Environment<T>) -> (Vector6<T>, T) {
         let (t, q) = self.thrust_torque(n, speed, env);
         (

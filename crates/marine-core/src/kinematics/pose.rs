@@ -99,6 +99,7 @@ impl<T: Real> Pose<T> {
     }
 
     /// The 6-element Euler form `[x, y, z, φ, θ, ψ]`.
+    #[inline]
     pub fn to_euler_array(&self) -> Vector6<T> {
         let t = self.attitude.to_euler();
         Vector6::new(

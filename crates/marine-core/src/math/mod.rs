@@ -7,6 +7,6 @@ mod skew;
 mod transformation;
 
 pub use angle::{ssa, ssa_deg};
-pub(crate) use product::mul6;
+pub(crate) use product::{mul6, tr_mul6};
 pub use skew::{skew, vex, vex_unchecked};
 pub use transformation::{h_matrix, h_matrix_inverse};

@@ -31,6 +31,30 @@ pub(crate) fn mul6<T: Real>(m: &Matrix6<T>, v: &Vector6<T>) -> Vector6<T> {
     )
 }
 
+/// `y = Mᵀ v` for a 6×6 `M`: `yᵢ = Σⱼ Mⱼᵢ vⱼ`, summed as nalgebra's `M.tr_mul(&v)` sums it
+/// (its `dot`: `((((0 + p₀) + p₁) + …) + p₅)` for six terms), so bit for bit its result,
+/// signed zeros included; always inlined, for the reason given at [`mul6`].
+#[inline(always)]
+pub(crate) fn tr_mul6<T: Real>(m: &Matrix6<T>, v: &Vector6<T>) -> Vector6<T> {
+    #[inline(always)]
+    fn col<T: Real>(m: &Matrix6<T>, v: &Vector6<T>, i: usize) -> T {
+        let mut acc = T::zero() + m[(0, i)] * v[0];
+        acc += m[(1, i)] * v[1];
+        acc += m[(2, i)] * v[2];
+        acc += m[(3, i)] * v[3];
+        acc += m[(4, i)] * v[4];
+        acc + m[(5, i)] * v[5]
+    }
+    Vector6::new(
+        col(m, v, 0),
+        col(m, v, 1),
+        col(m, v, 2),
+        col(m, v, 3),
+        col(m, v, 4),
+        col(m, v, 5),
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -43,10 +67,22 @@ mod tests {
             let m = Matrix6::from_fn(|_, _| rng.uniform(-1e3, 1e3));
             let v = Vector6::from_fn(|_, _| rng.uniform(-50.0, 50.0));
             assert_eq!(mul6(&m, &v), m * v);
+            assert_eq!(tr_mul6(&m, &v), m.tr_mul(&v));
         }
         // Signed zeros and infinities propagate as in nalgebra.
         let m = Matrix6::from_fn(|i, j| if i == j { -0.0 } else { 0.0 });
         let v = Vector6::repeat(1.0);
+        assert_eq!(mul6(&m, &v).map(f64::to_bits), (m * v).map(f64::to_bits));
+        assert_eq!(
+            tr_mul6(&m, &v).map(f64::to_bits),
+            m.tr_mul(&v).map(f64::to_bits)
+        );
+        let m = -Matrix6::identity();
+        let v = Vector6::repeat(0.0);
+        assert_eq!(
+            tr_mul6(&m, &v).map(f64::to_bits),
+            m.tr_mul(&v).map(f64::to_bits)
+        );
         assert_eq!(mul6(&m, &v).map(f64::to_bits), (m * v).map(f64::to_bits));
     }
 }

@@ -93,6 +93,7 @@ impl<'a, T: Real> Body<'a, T> {
 
     /// `η = [x, y, z, φ, θ, ψ]` (m, rad), the Euler angles taken from the quaternion if the
     /// state has one.
+    #[inline]
     pub fn eta_euler(&self) -> Vector6<T> {
         self.pose.to_euler_array()
     }

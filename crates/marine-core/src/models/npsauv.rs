@@ -388,7 +388,7 @@ impl<T: Real> NpsAuv<T> {
 
     /// The force terms at `body` without the current's inertial force (see [`Vessel::forces`]),
     /// with the actual actuator states `δ = body.actuators` (saturated here as in MSS).
-    #[inline]
+    #[inline(always)]
     fn terms(&self, body: &Body<'_, T>) -> Forces<T> {
         let c = |x: f64| cst::<T>(x);
         let a = body.actuators;

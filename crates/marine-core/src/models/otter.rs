@@ -405,7 +405,7 @@ impl<T: Real> Otter<T> {
     /// The force terms without the current's inertial force (see [`Vessel::forces`]), for the
     /// actual shaft speeds in `body.actuators`; `G η` at the Euler angles of the pose (only
     /// `z`, `φ`, `θ` enter it).
-    #[inline]
+    #[inline(always)]
     fn terms(&self, body: &Body<'_, T>) -> Result<Forces<T>> {
         let nu = &body.nu;
         let r = &body.rotation;

@@ -432,7 +432,7 @@ impl<T: Real> Remus100Prestero<T> {
     /// The force terms (see [`Vessel::forces`]) at the relative velocity `ν_r = ν − ν_c`, the
     /// rotation `R` from `{b}` to `{n}` and `u = [δ_r, δ_s, X_prop]` (fin angles saturated at
     /// `±δ_max`), without the current's inertial force.
-    #[inline]
+    #[inline(always)]
     fn terms(&self, nu_r: &Vector6<T>, r: &Matrix3<T>, u: &[T]) -> Forces<T> {
         let k = &self.coeff;
         let nu = nu_r;
