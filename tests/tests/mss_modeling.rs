@@ -11,28 +11,11 @@ use marine_core::nalgebra::{DMatrix, Matrix3, Matrix6, SMatrix, Vector2, Vector3
 use marine_core::restoring::{restoring_euler, restoring_matrix, restoring_rotation};
 use marine_core::thrusters::{ThrusterKind, configuration_matrix_3dof};
 use marine_core::{Environment, Error, coriolis};
-use marine_tests::load_reference;
+use marine_tests::{cases, list, load_reference, num};
 use serde_json::Value;
 
 fn reference() -> Value {
     load_reference("mss_modeling.json")
-}
-
-fn cases(r: &Value, name: &str, expected: usize) -> Vec<Value> {
-    let c = r["cases"][name].as_array().expect("cases").clone();
-    assert_eq!(c.len(), expected, "{name}: number of cases");
-    c
-}
-
-fn num(v: &Value) -> f64 {
-    v.as_f64().expect("number")
-}
-
-fn list(v: &Value) -> Vec<f64> {
-    match v {
-        Value::Array(a) => a.iter().map(num).collect(),
-        other => vec![num(other)],
-    }
 }
 
 fn vec3(v: &Value) -> Vector3<f64> {

@@ -13,30 +13,13 @@ use marine_core::waves::{
     Spectrum, Spreading, encounter_frequency, significant_height_from_wind,
     wind_speed_from_significant_height,
 };
-use marine_tests::load_reference;
+use marine_tests::{cases, list, load_reference, num};
 use serde_json::Value;
 
 const G: f64 = 9.81;
 
 fn reference() -> Value {
     load_reference("mss_waves.json")
-}
-
-fn cases(r: &Value, name: &str, expected: usize) -> Vec<Value> {
-    let c = r["cases"][name].as_array().expect("cases").clone();
-    assert_eq!(c.len(), expected, "{name}: number of cases");
-    c
-}
-
-fn num(v: &Value) -> f64 {
-    v.as_f64().expect("number")
-}
-
-fn list(v: &Value) -> Vec<f64> {
-    match v {
-        Value::Array(a) => a.iter().map(num).collect(),
-        other => vec![num(other)],
-    }
 }
 
 /// `|a − e| ≤ 1e-12 |e| + 1e-14 max|e|` element by element.

@@ -303,6 +303,22 @@ impl core::error::Error for Error {}
 /// `Result` with the crate's [`Error`].
 pub type Result<T> = core::result::Result<T, Error>;
 
+/// `v` if it is finite and `> 0`; else [`Error::NonFinite`] or [`Error::OutOfRange`] naming
+/// `name` (the check of a constructor's physical parameter).
+pub(crate) fn positive<T: crate::Real>(name: &'static str, v: T) -> Result<T> {
+    if !v.is_finite() {
+        return Err(Error::NonFinite { name });
+    }
+    if v <= T::zero() {
+        return Err(Error::OutOfRange {
+            name,
+            value: crate::real::to_f64(v),
+            expected: "> 0",
+        });
+    }
+    Ok(v)
+}
+
 /// Returns `Err(NonFinite { name })` unless every element is finite.
 #[inline]
 pub(crate) fn check_finite<'a, T: crate::Real + 'a>(

@@ -11,8 +11,8 @@
 //! order lag with time constant `T_δ`, and its rate is limited to `±δ̇_max`. (MSS writes
 //! `if abs(v) >= a, v = sign(v)*a`, which is the same function.)
 
-use crate::error::{Error, Result};
-use crate::real::{Real, cst, to_f64};
+use crate::error::Result;
+use crate::real::{Real, cst};
 
 /// Saturates `v` to `[−lim, lim]` (`lim ≥ 0`), as MSS's `if abs(v) >= lim, v = sign(v)*lim`.
 ///
@@ -28,20 +28,7 @@ pub fn sat<T: Real>(v: T, lim: T) -> T {
     v.max(-lim).min(lim)
 }
 
-/// Checks that a constructor argument is finite and strictly positive.
-pub(crate) fn positive<T: Real>(name: &'static str, v: T) -> Result<T> {
-    if !v.is_finite() {
-        return Err(Error::NonFinite { name });
-    }
-    if v <= T::zero() {
-        return Err(Error::OutOfRange {
-            name,
-            value: to_f64(v),
-            expected: "> 0",
-        });
-    }
-    Ok(v)
-}
+pub(crate) use crate::error::positive;
 
 /// First-order rudder servo with angle and rate limits (MSS's ship models):
 /// `δ̇ = sat((sat(δ_c, δ_max) − δ)/T_δ, δ̇_max)` (rad/s).

@@ -68,20 +68,7 @@ pub struct Spectrum<T: Real = f64> {
     omega_0: T,
 }
 
-/// `v` if finite and `> 0`, else [`Error::NonFinite`] / [`Error::OutOfRange`] naming `name`.
-pub(super) fn positive<T: Real>(name: &'static str, v: T) -> Result<T> {
-    if !v.is_finite() {
-        return Err(Error::NonFinite { name });
-    }
-    if v <= T::zero() {
-        return Err(Error::OutOfRange {
-            name,
-            value: to_f64(v),
-            expected: "> 0",
-        });
-    }
-    Ok(v)
-}
+pub(super) use crate::error::positive;
 
 /// Constants of the Bretschneider family: `N = 5`, `M = 4`.
 const N5: f64 = 5.0;
