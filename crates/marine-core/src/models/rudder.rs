@@ -57,7 +57,7 @@ impl<T: Real> RudderServo<T> {
     /// A servo with the limits in degrees and deg/s, as the sources give them (converted once).
     ///
     /// # Errors
-    /// [`Error::OutOfRange`] / [`Error::NonFinite`] unless all three are finite and `> 0`.
+    /// [`Error::OutOfRange`](crate::error::Error::OutOfRange) / [`Error::NonFinite`](crate::error::Error::NonFinite) unless all three are finite and `> 0`.
     pub fn from_degrees(
         max_angle_deg: f64,
         max_rate_deg_s: f64,
