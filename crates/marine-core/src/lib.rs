@@ -136,6 +136,7 @@ pub mod maneuvering;
 pub mod math;
 pub mod model;
 pub mod models;
+pub mod random;
 pub mod real;
 pub mod restoring;
 pub mod rigid_body;
