@@ -14,6 +14,9 @@
 //!   `S(ω, μ) = S(ω) D(μ − μ₀)` (MSS `waveDirectionalSpectrum`).
 //! * [`significant_height_from_wind`], [`wind_speed_from_significant_height`] (`wind`): MSS
 //!   `vw2hs`, `hs2vw`.
+//! * [`WaveField`], [`WaveKinematics`], [`RegularWave`], [`wave_number`] (`field`): linear
+//!   (Airy) kinematics — elevation, particle velocity and acceleration, dynamic pressure — in
+//!   deep and finite water, and the interface sea states implement and wave loads consume.
 //! * [`encounter_frequency`], [`wave_frequencies`] (`encounter`): `ω_e = ω − ω² U cos χ / g`
 //!   and its multi-valued inverse (MSS `encounter`).
 //!
@@ -32,6 +35,7 @@
 //! spreading function is normalised exactly (MSS renormalises on its random direction grid).
 
 mod encounter;
+pub mod field;
 pub mod peak;
 mod special;
 mod spectra;
@@ -40,6 +44,7 @@ pub mod torsethaugen;
 mod wind;
 
 pub use encounter::{WaveFrequencies, encounter_frequency, wave_frequencies};
+pub use field::{RegularWave, WaveField, WaveKinematics, wave_number};
 pub use peak::Peak;
 pub use spectra::{Spectrum, SpectrumKind, dnv_peak_enhancement};
 pub use spreading::{Spreading, SpreadingKind, directional_density};
