@@ -78,7 +78,7 @@ where
     T: Real,
     M: Model<T, NX, NU> + ?Sized,
 {
-    #[inline]
+    #[inline(always)]
     fn derivative(&mut self, t: T, x: &SVector<T, NX>) -> Result<SVector<T, NX>> {
         match &self.w {
             None => self.model.derivative(t, x, &self.u),

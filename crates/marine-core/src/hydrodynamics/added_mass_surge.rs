@@ -28,6 +28,7 @@ use crate::real::{Real, cst};
 /// assert!(a11 / 30.0 > 0.05 && a11 / 30.0 < 0.15);
 /// ```
 #[doc(alias = "addedMassSurge")]
+#[inline]
 pub fn added_mass_surge<T: Real>(m: T, length: T, env: &Environment<T>) -> Result<T> {
     let (m, l, rho) = (positive("m", m)?, positive("L", length)?, density(env)?);
     let nabla = m / rho;

@@ -72,6 +72,7 @@ pub enum CrossFlowDragModel<T: Real = f64> {
 /// assert!(f64::abs(tau[5]) < 1e-9);
 /// ```
 #[doc(alias = "crossFlowDrag")]
+#[inline(always)]
 pub fn cross_flow_drag<T: Real>(
     length: T,
     beam: T,
@@ -110,7 +111,7 @@ pub fn cross_flow_drag<T: Real>(
 /// and the trapezoidal rule halves the two end stations. Heave and pitch use `w_r − x_i q` the
 /// same way. The result equals the station loop to rounding (tested); it costs a fixed ≈ 60
 /// flops instead of ≈ 12 per station, and needs no `f64`.
-#[inline]
+#[inline(always)]
 fn cross_flow_drag_uniform<T: Real, const N: usize>(
     l: T,
     section: T,

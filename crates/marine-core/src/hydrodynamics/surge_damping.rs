@@ -71,6 +71,7 @@ pub struct SurgeDamping<T: Real = f64> {
 /// approx::assert_relative_eq!(astern.x, -ahead.x);
 /// ```
 #[doc(alias = "forceSurgeDamping")]
+#[inline(always)]
 pub fn surge_damping<T: Real>(
     u_r: T,
     m: T,

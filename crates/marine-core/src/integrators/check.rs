@@ -48,7 +48,7 @@ where
 }
 
 /// `f(t, x)`, checking that a dynamically sized derivative has the length of the state.
-#[inline]
+#[inline(always)]
 pub(crate) fn derivative<T, D, S>(sys: &mut S, t: T, x: &OVector<T, D>) -> Result<OVector<T, D>>
 where
     T: Real,

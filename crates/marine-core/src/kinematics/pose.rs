@@ -25,6 +25,7 @@ impl<T: Real> Attitude<T> {
     }
 
     /// The zyx Euler angles `[φ, θ, ψ]` (rad) of this attitude.
+    #[inline(always)]
     pub fn to_euler(&self) -> Vector3<T> {
         match self {
             Attitude::Euler(t) => *t,
@@ -99,7 +100,7 @@ impl<T: Real> Pose<T> {
     }
 
     /// The 6-element Euler form `[x, y, z, φ, θ, ψ]`.
-    #[inline]
+    #[inline(always)]
     pub fn to_euler_array(&self) -> Vector6<T> {
         let t = self.attitude.to_euler();
         Vector6::new(

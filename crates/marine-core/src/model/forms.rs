@@ -605,8 +605,9 @@ pub(crate) use vessel_forms;
 
 /// The five accessor methods of a [`Vessel`] impl for a model that stores its signature in a
 /// constant, its [`Inertia`](super::Inertia) in the field `inertia` and the environment in the
-/// field `env` (every 6-DOF library model): `signature`, `mass_matrix`, `inverse_mass_matrix`, `environment`,
-/// `set_current`.
+/// field `env`, a `ModelEnvironment` (every 6-DOF library model): `signature`, `mass_matrix`,
+/// `inverse_mass_matrix`, `environment`, `set_current`, `current_velocity_at` (the cached
+/// `v_cⁿ`).
 ///
 /// `vessel_accessors!(inherent: name, …)` writes instead the inherent getters of the same
 /// fields, documented once here, for the names listed (each may carry more doc lines before
@@ -686,7 +687,13 @@ macro_rules! vessel_accessors {
         }
 
         fn set_current(&mut self, current: $crate::Current<T>) -> $crate::error::Result<()> {
-            $crate::model::replace_current(&mut self.env, current)
+            self.env.replace_current(current)
+        }
+
+        /// The cached `v_cⁿ` of the environment's current.
+        #[inline(always)]
+        fn current_velocity_at(&self, _t: T) -> nalgebra::Vector3<T> {
+            self.env.current_ned()
         }
     };
 }

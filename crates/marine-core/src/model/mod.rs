@@ -72,7 +72,7 @@ pub use signature::{
     EULER_STATES, FORCE_INPUTS, InputSpec, QUATERNION_STATES, Quantity, Role, Signature,
 };
 pub use vessel::{Body, Forces, TimeVaryingCurrent, Vessel, VesselSignature, replace_current};
-pub(crate) use vessel::{Inertia, current_in_body};
+pub(crate) use vessel::{Inertia, ModelEnvironment, current_in_body};
 
 use nalgebra::{SVector, Vector6};
 

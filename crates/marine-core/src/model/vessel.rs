@@ -418,6 +418,49 @@ pub fn replace_current<T: Real>(env: &mut Environment<T>, current: Current<T>) -
     Ok(())
 }
 
+/// A library model's [`Environment`] with the velocity of its constant current in `{n}`,
+/// `v_cⁿ = [V_c cos β_c, V_c sin β_c, w_c]` (m/s), computed once (at construction and at
+/// [`Vessel::set_current`]) instead of at every evaluation: it dereferences to the
+/// environment, and `vessel_accessors!` returns the cached `v_cⁿ` from
+/// [`Vessel::current_velocity_at`] (bit for bit `current.velocity_ned()`; tested).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct ModelEnvironment<T: Real> {
+    env: Environment<T>,
+    current_ned: Vector3<T>,
+}
+
+impl<T: Real> ModelEnvironment<T> {
+    /// The cached `v_cⁿ` (m/s).
+    #[inline(always)]
+    pub(crate) fn current_ned(&self) -> Vector3<T> {
+        self.current_ned
+    }
+
+    /// [`replace_current`], keeping the cache in step.
+    pub(crate) fn replace_current(&mut self, current: Current<T>) -> Result<()> {
+        replace_current(&mut self.env, current)?;
+        self.current_ned = current.velocity_ned();
+        Ok(())
+    }
+}
+
+impl<T: Real> From<Environment<T>> for ModelEnvironment<T> {
+    fn from(env: Environment<T>) -> Self {
+        Self {
+            env,
+            current_ned: env.current.velocity_ned(),
+        }
+    }
+}
+
+impl<T: Real> core::ops::Deref for ModelEnvironment<T> {
+    type Target = Environment<T>;
+    #[inline(always)]
+    fn deref(&self) -> &Environment<T> {
+        &self.env
+    }
+}
+
 /// A vessel in a current that changes with time: `current(t)` gives `V_c`, `β_c` and `w_c` at
 /// each evaluation (a tidal cycle, a measured profile), in place of the environment's constant
 /// current. Everything else is the vessel's own.
@@ -500,5 +543,50 @@ impl<T: Real, V: Vessel<T>, F: Fn(T) -> Current<T>> Vessel<T> for TimeVaryingCur
     }
     fn damping_matrix(&self, nu_r: &Vector6<T>) -> Option<Matrix6<T>> {
         self.vessel.damping_matrix(nu_r)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::models::{
+        npsauv::NpsAuv, osv::Osv, otter::Otter, remus100::Remus100,
+        remus100_prestero::Remus100Prestero, torpedo::Torpedo,
+    };
+
+    /// The cached `v_cⁿ` of every library model is bit for bit `current.velocity_ned()`, at
+    /// construction, after `set_current`, and after a failed `set_current` (which changes
+    /// nothing).
+    #[test]
+    fn cached_current_velocity_is_the_current() {
+        fn check<V: Vessel<f64>>(mut v: V) {
+            let same = |v: &V| v.current_velocity_at(3.0) == v.current_at(3.0).velocity_ned();
+            assert!(same(&v));
+            let c = Current {
+                speed: 0.7,
+                direction: -2.1,
+                vertical: 0.05,
+            };
+            v.set_current(c).unwrap();
+            assert!(same(&v));
+            assert_eq!(v.current_velocity_at(0.0), c.velocity_ned());
+            let bad = Current { speed: -1.0, ..c };
+            assert!(v.set_current(bad).is_err());
+            assert_eq!(v.current_velocity_at(0.0), c.velocity_ned());
+        }
+        let env = Environment {
+            current: Current {
+                speed: 0.3,
+                direction: 0.5,
+                vertical: 0.0,
+            },
+            ..Environment::default()
+        };
+        check(Osv::new(Default::default(), env).unwrap());
+        check(Remus100::new(env).unwrap());
+        check(Remus100Prestero::new(env).unwrap());
+        check(Torpedo::new(env).unwrap());
+        check(NpsAuv::new(env).unwrap());
+        check(Otter::new(25.0, nalgebra::Vector3::new(0.05, 0.0, -0.35), env).unwrap());
     }
 }

@@ -228,6 +228,7 @@ impl<T: Real> Model<T, 5, 1> for Dsrv<T> {
     ///
     /// # Errors
     /// [`Error::NonFinite`] for a non-finite state or input.
+    #[inline]
     fn derivative(&self, _t: T, x: &SVector<T, 5>, u: &Vector1<T>) -> Result<SVector<T, 5>> {
         planar::check_state_and_input!(x, u);
         let (theta, w, q) = (x[2], x[3], x[4]);

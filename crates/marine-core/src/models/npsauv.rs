@@ -221,7 +221,7 @@ fn sign<T: Real>(x: T) -> T {
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct NpsAuv<T: Real = f64> {
-    env: Environment<T>,
+    env: crate::model::ModelEnvironment<T>,
     /// Length L = 5.3 m (Healey & Lienard 1993; npsauv.m).
     length: T,
     /// Weight W = buoyancy B = 53 400 N (npsauv.m); mass `m = W/g`.
@@ -299,7 +299,7 @@ impl<T: Real> NpsAuv<T> {
         let fin = c(20.0) * T::pi() / c(180.0);
         let n_max = c(1500.0) * T::two_pi() / c(60.0);
         Ok(Self {
-            env,
+            env: env.into(),
             length,
             weight,
             mass,

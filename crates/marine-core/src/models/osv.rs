@@ -54,6 +54,7 @@ use nalgebra::{Matrix3x4, Matrix6, SVector, Vector2, Vector3, Vector4, Vector6};
 use crate::damping::{Hydrostatics, linear_damping_from_time_constants};
 use crate::error::{Error, Result, check_finite};
 use crate::hydrodynamics::{CrossFlowDragModel, SurgeQuadratic, cross_flow_drag, surge_damping};
+use crate::math::mul6;
 use crate::model::{
     Body, Forces, Inertia, InputSpec, Role, Vessel, VesselSignature, relative_velocity_terms,
     vessel_accessors, vessel_cast, vessel_forms,
@@ -175,7 +176,7 @@ impl<T: Real> Default for OsvParameters<T> {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Osv<T: Real = f64> {
     params: OsvParameters<T>,
-    env: Environment<T>,
+    env: crate::model::ModelEnvironment<T>,
     mass: T,
     wetted_surface: T,
     gm: Vector2<T>,
@@ -307,7 +308,7 @@ impl<T: Real> Osv<T> {
             .component_div(&p.max_shaft_speed.component_mul(&p.max_shaft_speed));
         Ok(Self {
             params,
-            env,
+            env: env.into(),
             mass,
             wetted_surface,
             gm: Vector2::new(gm_t, gm_l),
@@ -407,7 +408,7 @@ impl<T: Real> Osv<T> {
 
     /// The force terms without the current's inertial force (see [`Vessel::forces`]); `G η`
     /// at the Euler angles of the pose (`Θ(q)` in the quaternion form).
-    #[inline]
+    #[inline(always)]
     fn terms(&self, body: &Body<'_, T>, u: &SVector<T, 6>) -> Result<Forces<T>> {
         let p = &self.params;
         let nu_r = body.nu_r();
@@ -444,8 +445,8 @@ impl<T: Real> Osv<T> {
         let c_a = coriolis::force(&p.added_mass, &nu_r);
         Ok(Forces {
             coriolis: c_rb + c_a,
-            damping: self.d * nu_r - tau_drag - tau_cf,
-            restoring: self.g * body.eta_euler(),
+            damping: mul6(&self.d, &nu_r) - tau_drag - tau_cf,
+            restoring: mul6(&self.g, &body.eta_euler()),
             actuator: self.thrust(u)?,
             current_inertia: Vector6::zeros(),
         })

@@ -126,7 +126,7 @@ pub const MAX_PAYLOAD: f64 = 45.0;
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Otter<T: Real = f64> {
-    env: Environment<T>,
+    env: crate::model::ModelEnvironment<T>,
     /// Hull length L = 2.0 m, beam B = 1.08 m (otter.m).
     length: T,
     beam: T,
@@ -278,7 +278,7 @@ impl<T: Real> Otter<T> {
         let n_min = -(c(0.5 * 13.6) * g / k_neg).sqrt();
         let shaft = FirstOrderLag::new(c(0.1), n_min, n_max, None)?;
         Ok(Self {
-            env,
+            env: env.into(),
             length,
             beam,
             hull_mass: m,

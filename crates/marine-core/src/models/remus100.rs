@@ -94,7 +94,7 @@ pub const INPUT_NAMES: [&str; 3] = ["delta_r", "delta_s", "n"];
 /// [`new`]: Remus100::new
 #[derive(Debug, Clone, PartialEq)]
 pub struct Remus100<T: Real = f64> {
-    env: Environment<T>,
+    env: crate::model::ModelEnvironment<T>,
     /// The spheroid hull: geometry, CG and CB, mass, inertia and weight.
     hull: SpheroidHull<T>,
     /// `M_RB` (spheroid about CO) and `M_A` (Imlay 1961 spheroid, `A₄₄ = 0.3 I_x`), remus100.m;
@@ -157,7 +157,7 @@ impl<T: Real> Remus100<T> {
         );
         let s_fin = c(0.00665);
         Ok(Self {
-            env,
+            env: env.into(),
             hull,
             inertia,
             d_diag,
@@ -429,7 +429,7 @@ vessel_forms!(Remus100, SIGNATURE, inputs = 3, euler = 12, quaternion = 13);
 vessel_cast!(
     /// The REMUS 100 on another scalar: [`Remus100::new`] in the cast environment (the model has no other parameters).
     Remus100,
-    |self| { Remus100::new(crate::model::Cast::cast(&self.env)?) }
+    |self| { Remus100::new(crate::model::Cast::cast(&*self.env)?) }
 );
 
 #[cfg(test)]

@@ -321,7 +321,7 @@ impl<T: Real> Default for Coefficients<T> {
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Remus100Prestero<T: Real = f64> {
-    env: Environment<T>,
+    env: crate::model::ModelEnvironment<T>,
     coeff: Coefficients<T>,
     /// Mass 30.51 kg, weight `W = m g`, buoyancy `B = 306 N` (Prestero 2001;
     /// see the module documentation on the buoyancy).
@@ -384,7 +384,7 @@ impl<T: Real> Remus100Prestero<T> {
         let inertia = Inertia::positive_definite(m_rb, m_a)?;
         Ok(Self {
             weight: mass * env.gravity,
-            env,
+            env: env.into(),
             coeff,
             mass,
             buoyancy: c(306.0),

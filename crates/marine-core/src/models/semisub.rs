@@ -195,7 +195,7 @@ enum Formulas {
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Semisub<T: Real = f64> {
-    env: Environment<T>,
+    env: crate::model::ModelEnvironment<T>,
     inertia: Inertia<T>,
     d: Matrix6<T>,
     g: Matrix6<T>,
@@ -484,7 +484,7 @@ impl<T: Real> Semisub<T> {
         let d = transfer(&d_cg, &r_g);
         let zeta = Vector3::new(v / c(2.0), v / c(2.0), v / c(2.0));
         Ok(Self {
-            env,
+            env: env.into(),
             inertia,
             d,
             g,
@@ -659,7 +659,7 @@ vessel_cast!(
         use crate::model::recast;
         let m = |a: &Matrix6<T>| a.map(recast::<T, S>);
         Ok(Semisub {
-            env: self.env.cast()?,
+            env: self.env.cast()?.into(),
             inertia: self.inertia.cast(),
             d: m(&self.d),
             g: m(&self.g),

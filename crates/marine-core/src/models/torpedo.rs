@@ -137,7 +137,7 @@ pub const INPUT_NAMES: [&str; 5] = [
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Torpedo<T: Real = f64> {
-    env: Environment<T>,
+    env: crate::model::ModelEnvironment<T>,
     /// The REMUS 100 spheroid hull with `a = L/2`, `b = D/2` (torpedo.py): geometry, CG and CB,
     /// mass, inertia and weight.
     hull: SpheroidHull<T>,
@@ -209,7 +209,7 @@ impl<T: Real> Torpedo<T> {
         let fin_servo = FirstOrderLag::symmetric(c(0.1), c(15.0) * T::pi() / c(180.0))?;
         let shaft = FirstOrderLag::symmetric(c(0.1), c(1525.0) * c(2.0) * T::pi() / c(60.0))?;
         Ok(Self {
-            env,
+            env: env.into(),
             hull,
             cd_cross_flow,
             inertia,
