@@ -51,7 +51,7 @@ pub use lift_drag::{
     LiftDragCoefficients, lift_drag_coefficients, lift_drag_force, lift_drag_force_from_velocity,
 };
 pub use spheroid::{spheroid_coriolis_force, spheroid_inertia, spheroid_mass, spheroid_rigid_body};
-pub use surge_damping::{SurgeDamping, SurgeQuadratic, surge_damping};
+pub use surge_damping::{SurgeDamping, SurgeQuadratic, surge_damping, surge_damping_blend};
 pub use table::Table;
 pub use vessel_periods::{
     ModalProperties, NaturalPeriods, modal_from_mdg, vessel_periods, vessel_periods_coupled,

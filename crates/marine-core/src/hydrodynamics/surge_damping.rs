@@ -102,9 +102,21 @@ pub fn surge_damping<T: Real>(
             -positive("thrust_max", thrust_max)? / (umax * umax)
         }
     };
-    let sigma = T::one() - (u.abs() / cst(SURGE_CROSSOVER_SPEED)).tanh();
-    let x = sigma * x_u * u + (T::one() - sigma) * x_uu * u.abs() * u;
-    Ok(SurgeDamping { x, x_u, x_uu })
+    Ok(SurgeDamping {
+        x: surge_damping_blend(u, x_u, x_uu),
+        x_u,
+        x_uu,
+    })
+}
+
+/// The blend of [`surge_damping`] for given coefficients: `X = σ X_u u_r + (1 − σ) X_|u|u |u_r| u_r`
+/// (N), `σ = 1 − tanh(|u_r|/u_cross)`, with `X_u` (kg/s) and `X_|u|u` (kg/m). A model whose
+/// coefficients do not depend on the speed (`SurgeQuadratic::MaxThrust`) computes them once
+/// with [`surge_damping`] and evaluates only this; the result is bit for bit the same.
+#[inline(always)]
+pub fn surge_damping_blend<T: Real>(u_r: T, x_u: T, x_uu: T) -> T {
+    let sigma = T::one() - (u_r.abs() / cst(SURGE_CROSSOVER_SPEED)).tanh();
+    sigma * x_u * u_r + (T::one() - sigma) * x_uu * u_r.abs() * u_r
 }
 
 #[cfg(test)]
@@ -136,6 +148,14 @@ mod tests {
             }
             let z = surge_damping(0.0, 30.0, 0.67, 1.6, 20.0, q, &env()).unwrap();
             assert_eq!(z.x, 0.0);
+            if let SurgeQuadratic::MaxThrust { .. } = q {
+                // Speed-independent coefficients: the blend alone is bit for bit the same.
+                for &u in &[-3.0, -0.2, 0.0, 0.7, 4.0] {
+                    let d = surge_damping(u, 30.0, 0.67, 1.6, 20.0, q, &env()).unwrap();
+                    assert_eq!((d.x_u, d.x_uu), (z.x_u, z.x_uu));
+                    assert_eq!(surge_damping_blend(u, z.x_u, z.x_uu), d.x);
+                }
+            }
         }
     }
 

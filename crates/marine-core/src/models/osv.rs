@@ -53,7 +53,9 @@ use nalgebra::{Matrix3x4, Matrix6, SVector, Vector2, Vector3, Vector4, Vector6};
 
 use crate::damping::{Hydrostatics, linear_damping_from_time_constants};
 use crate::error::{Error, Result, check_finite};
-use crate::hydrodynamics::{CrossFlowDragModel, SurgeQuadratic, cross_flow_drag, surge_damping};
+use crate::hydrodynamics::{
+    CrossFlowDragModel, SurgeQuadratic, cross_flow_drag, surge_damping, surge_damping_blend,
+};
 use crate::math::mul6;
 use crate::model::{
     Body, Forces, Inertia, InputSpec, Role, Vessel, VesselSignature, relative_velocity_terms,
@@ -186,6 +188,8 @@ pub struct Osv<T: Real = f64> {
     g: Matrix6<T>,
     k_thr: Vector4<T>,
     thrust_max: T,
+    /// The speed-independent surge damping coefficients `(X_u, X_|u|u)` (kg/s, kg/m).
+    surge: (T, T),
 }
 
 fn positive<T: Real>(name: &'static str, x: T) -> Result<()> {
@@ -306,6 +310,19 @@ impl<T: Real> Osv<T> {
         let k_thr = p
             .max_thrust
             .component_div(&p.max_shaft_speed.component_mul(&p.max_shaft_speed));
+        let thrust_max = p.max_thrust[2] + p.max_thrust[3];
+        let surge = surge_damping(
+            T::zero(),
+            mass,
+            wetted_surface,
+            p.length,
+            p.time_constants[0],
+            SurgeQuadratic::MaxThrust {
+                u_max: p.max_speed,
+                thrust_max,
+            },
+            &env,
+        )?;
         Ok(Self {
             params,
             env: env.into(),
@@ -317,7 +334,8 @@ impl<T: Real> Osv<T> {
             d,
             g,
             k_thr,
-            thrust_max: p.max_thrust[2] + p.max_thrust[3],
+            thrust_max,
+            surge: (surge.x_u, surge.x_uu),
         })
     }
 
@@ -412,20 +430,10 @@ impl<T: Real> Osv<T> {
     fn terms(&self, body: &Body<'_, T>, u: &SVector<T, 6>) -> Result<Forces<T>> {
         let p = &self.params;
         let nu_r = body.nu_r();
-        let surge = surge_damping(
-            nu_r[0],
-            self.mass,
-            self.wetted_surface,
-            p.length,
-            p.time_constants[0],
-            SurgeQuadratic::MaxThrust {
-                u_max: p.max_speed,
-                thrust_max: self.thrust_max,
-            },
-            &self.env,
-        )?;
+        // MSS `forceSurgeDamping` with the maximum-thrust quadratic coefficient: its
+        // coefficients do not depend on the speed, so only the blend is evaluated here.
         let tau_drag = Vector6::new(
-            surge.x,
+            surge_damping_blend(nu_r[0], self.surge.0, self.surge.1),
             T::zero(),
             T::zero(),
             T::zero(),
