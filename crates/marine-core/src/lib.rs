@@ -126,6 +126,7 @@ pub mod craft;
 pub mod current;
 pub mod damping;
 pub mod environment;
+pub mod environmental;
 pub mod error;
 pub mod hydrodynamics;
 pub mod identification;

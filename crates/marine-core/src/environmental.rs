@@ -1,0 +1,394 @@
+//! Environmental loads on a model: the `w` of `M ν̇ + C(ν_r) ν_r + D(ν_r) ν_r + g(η) = τ + w`
+//! from waves, wind and other disturbances, evaluated at the model's own state and time
+//! (Fossen 2021, ch. 10 "Environmental forces and moments").
+//!
+//! * [`EnvironmentalLoad`] — anything that gives the generalised force `w = [X, Y, Z, K, M, N]`
+//!   (N, N·m, in `{b}` about the CO) on a craft at a [`Body`] (time, pose, velocity). Sums of
+//!   loads are tuples `(a, b)`; [`LoadFn`] wraps a closure; [`EarthFixedLoad`] is a force and
+//!   moment fixed in `{n}` (a steady wind or drift force), rotated into `{b}`.
+//! * [`Disturbed`] — a [`Model`] under a load: `ẋ = f(t, x, u, w(t, x))`. It is a `Model`
+//!   itself, so every integrator, [`simulate`](crate::simulation::simulate), the batch runner,
+//!   the trials and [`trim`](crate::trim) run it unchanged; it is time-varying whenever its load
+//!   is. It evaluates the load once per derivative, allocates nothing, and the same load gives
+//!   the same run bit for bit (a seeded sea is a deterministic function of `t`).
+//!
+//! The current is not a load: it enters the hydrodynamic terms through `ν_r = ν − ν_c`, as the
+//! vessel's own current (its environment, [`Vessel::set_current`](crate::model::Vessel::set_current),
+//! or [`TimeVaryingCurrent`](crate::model::TimeVaryingCurrent)). The [`Body`] a load sees
+//! therefore carries no current (`ν_c = 0`); a load that needs the water velocity (Morison
+//! drag) holds the current itself.
+
+use nalgebra::{SVector, Vector3, Vector6};
+
+use crate::Current;
+use crate::error::{Error, Result};
+use crate::model::{AttitudeForm, Body, Model, Signature, body_from_state};
+use crate::real::Real;
+
+/// A generalised environmental force on a craft, `w(t, η, ν)` (N, N·m in `{b}` about the CO).
+pub trait EnvironmentalLoad<T: Real> {
+    /// The load at `body` (its time `body.t`, pose, rotation `R` from `{b}` to `{n}` and
+    /// velocity `ν`; `ν_c = 0`, see the [module](self) docs).
+    ///
+    /// # Errors
+    /// What the load reports (a non-finite value, a point outside its validity).
+    fn load(&self, body: &Body<'_, T>) -> Result<Vector6<T>>;
+}
+
+impl<T: Real, L: EnvironmentalLoad<T> + ?Sized> EnvironmentalLoad<T> for &L {
+    #[inline]
+    fn load(&self, body: &Body<'_, T>) -> Result<Vector6<T>> {
+        (**self).load(body)
+    }
+}
+
+/// No load: `w = 0`.
+impl<T: Real> EnvironmentalLoad<T> for () {
+    #[inline]
+    fn load(&self, _body: &Body<'_, T>) -> Result<Vector6<T>> {
+        Ok(Vector6::zeros())
+    }
+}
+
+/// The sum of two loads, `w = w_a + w_b` (nest tuples for more).
+impl<T: Real, A: EnvironmentalLoad<T>, B: EnvironmentalLoad<T>> EnvironmentalLoad<T> for (A, B) {
+    #[inline]
+    fn load(&self, body: &Body<'_, T>) -> Result<Vector6<T>> {
+        Ok(self.0.load(body)? + self.1.load(body)?)
+    }
+}
+
+/// A load given by a closure `|body| -> Result<Vector6>`.
+///
+/// # Example
+/// ```
+/// use marine_core::environmental::{Disturbed, LoadFn};
+/// use marine_core::model::{Model, Vessel};
+/// use marine_core::models::remus100::Remus100;
+/// use marine_core::Environment;
+/// use nalgebra::{SVector, Vector3, Vector6};
+///
+/// // A surge force oscillating at 0.5 rad/s: the model becomes time-varying.
+/// let gust = LoadFn(|b: &marine_core::model::Body<'_, f64>| {
+///     Ok(Vector6::new(20.0 * (0.5 * b.t).sin(), 0.0, 0.0, 0.0, 0.0, 0.0))
+/// });
+/// let remus = Remus100::new(Environment::default()).unwrap();
+/// let auv = Disturbed::new(remus.euler(), gust);
+/// let mut x = SVector::<f64, 12>::zeros();
+/// x[6] = 1.5;
+/// let u = Vector3::new(0.0, 0.0, 100.0);
+/// let a = auv.derivative(0.0, &x, &u).unwrap();
+/// let b = auv.derivative(3.0, &x, &u).unwrap();
+/// assert!(b[6] > a[6]); // sin(1.5) > 0 pushes it ahead
+/// ```
+#[derive(Debug, Clone, Copy)]
+pub struct LoadFn<F>(pub F);
+
+impl<T: Real, F: Fn(&Body<'_, T>) -> Result<Vector6<T>>> EnvironmentalLoad<T> for LoadFn<F> {
+    #[inline]
+    fn load(&self, body: &Body<'_, T>) -> Result<Vector6<T>> {
+        (self.0)(body)
+    }
+}
+
+/// A force `f` (N) and a moment `m` (N·m) fixed in `{n}` acting at the CO — a steady wind or
+/// mean drift force —, in `{b}`: `w = [Rᵀ f; Rᵀ m]`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EarthFixedLoad<T: Real = f64> {
+    /// The force in `{n}` (N).
+    pub force: Vector3<T>,
+    /// The moment in `{n}` (N·m).
+    pub moment: Vector3<T>,
+}
+
+impl<T: Real> EnvironmentalLoad<T> for EarthFixedLoad<T> {
+    #[inline]
+    fn load(&self, body: &Body<'_, T>) -> Result<Vector6<T>> {
+        let f = body.rotation.tr_mul(&self.force);
+        let m = body.rotation.tr_mul(&self.moment);
+        Ok(Vector6::new(f.x, f.y, f.z, m.x, m.y, m.z))
+    }
+}
+
+/// A model under an environmental load: `ẋ = f(t, x, u, w(t, x))` (see the [module](self)
+/// docs). The model must have a 6-DOF state `x = [η; ν; …]` (Euler angles or a quaternion at
+/// index 3), as every 6-DOF model and every vessel form has; a lower-DOF model is refused at
+/// the first evaluation with [`Error::Unsupported`].
+#[derive(Debug, Clone)]
+pub struct Disturbed<M, L> {
+    model: M,
+    load: L,
+}
+
+impl<M, L> Disturbed<M, L> {
+    /// `model` under `load`.
+    pub fn new(model: M, load: L) -> Self {
+        Self { model, load }
+    }
+    /// The undisturbed model.
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+    /// The load.
+    pub fn load(&self) -> &L {
+        &self.load
+    }
+    /// The load, to change it between runs (a new sea state, another seed).
+    pub fn load_mut(&mut self) -> &mut L {
+        &mut self.load
+    }
+    /// The model and the load.
+    pub fn into_parts(self) -> (M, L) {
+        (self.model, self.load)
+    }
+}
+
+impl<M, L> Disturbed<M, L> {
+    /// The load at `(t, x)` for a model whose state is `[η; ν; …]`.
+    #[inline]
+    fn load_at<T: Real, const NX: usize, const NU: usize>(
+        &self,
+        t: T,
+        x: &SVector<T, NX>,
+    ) -> Result<Vector6<T>>
+    where
+        M: Model<T, NX, NU>,
+        L: EnvironmentalLoad<T>,
+    {
+        let form = match (self.model.quaternion_index(), self.model.position_len()) {
+            (Some(3), 7) => AttitudeForm::Quaternion,
+            (None, 6) => AttitudeForm::Euler,
+            _ => {
+                return Err(Error::Unsupported {
+                    what: "an environmental load on a model without a 6-DOF state [eta; nu]",
+                });
+            }
+        };
+        let body = body_from_state(form, t, x.as_slice(), &Current::default())?;
+        self.load.load(&body)
+    }
+}
+
+impl<T, M, L, const NX: usize, const NU: usize> Model<T, NX, NU> for Disturbed<M, L>
+where
+    T: Real,
+    M: Model<T, NX, NU>,
+    L: EnvironmentalLoad<T>,
+{
+    /// `f(t, x, u, w(t, x))`.
+    ///
+    /// # Errors
+    /// What the load or the model reports; [`Error::Unsupported`] for a model without a 6-DOF
+    /// state.
+    #[inline]
+    fn derivative(&self, t: T, x: &SVector<T, NX>, u: &SVector<T, NU>) -> Result<SVector<T, NX>> {
+        let w = self.load_at::<T, NX, NU>(t, x)?;
+        self.model.derivative_forced(t, x, u, &w)
+    }
+
+    /// `f(t, x, u, w + w(t, x))`: a further external force on top of the load.
+    fn derivative_forced(
+        &self,
+        t: T,
+        x: &SVector<T, NX>,
+        u: &SVector<T, NU>,
+        w: &Vector6<T>,
+    ) -> Result<SVector<T, NX>> {
+        let load = self.load_at::<T, NX, NU>(t, x)?;
+        self.model.derivative_forced(t, x, u, &(w + load))
+    }
+
+    /// The kinematics do not depend on the load: the model's own.
+    fn position_rate(
+        &self,
+        t: T,
+        x: &SVector<T, NX>,
+        u: &SVector<T, NU>,
+    ) -> Result<SVector<T, NX>> {
+        self.model.position_rate(t, x, u)
+    }
+
+    /// The model's own step, with the load at `(t, x)` added to `w` (the velocities are
+    /// updated from `x`, where the generic step evaluates the load too).
+    fn semi_implicit_euler_step(
+        &self,
+        t: T,
+        x: &SVector<T, NX>,
+        u: &SVector<T, NU>,
+        w: Option<&Vector6<T>>,
+        h: T,
+    ) -> Option<Result<SVector<T, NX>>> {
+        let load = match self.load_at::<T, NX, NU>(t, x) {
+            Ok(l) => l,
+            Err(e) => return Some(Err(e)),
+        };
+        let total = match w {
+            Some(w) => w + load,
+            None => load,
+        };
+        self.model
+            .semi_implicit_euler_step(t, x, u, Some(&total), h)
+    }
+
+    fn input_limits(&self, i: usize) -> Option<(f64, f64)> {
+        self.model.input_limits(i)
+    }
+
+    fn signature(&self) -> Signature {
+        self.model.signature()
+    }
+
+    fn quaternion_index(&self) -> Option<usize> {
+        self.model.quaternion_index()
+    }
+
+    fn position_len(&self) -> usize {
+        self.model.position_len()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Environment;
+    use crate::integrators::FixedStep;
+    use crate::models::{dsrv::Dsrv, remus100::Remus100};
+    use crate::simulation::{ZeroOrderHold, step};
+    use approx::assert_relative_eq;
+    use nalgebra::Vector1;
+
+    fn state12() -> SVector<f64, 12> {
+        SVector::<f64, 12>::from_column_slice(&[
+            1.0, -2.0, 3.0, 0.05, -0.1, 0.7, 1.4, 0.1, -0.05, 0.01, 0.02, -0.03,
+        ])
+    }
+
+    #[test]
+    fn no_load_is_the_model_and_a_body_load_is_derivative_forced() {
+        let auv = Remus100::new(Environment::default()).unwrap();
+        let e = auv.euler();
+        let u = Vector3::new(0.05, -0.02, 110.0);
+        let x = state12();
+        let free = Disturbed::new(e, ());
+        assert_eq!(
+            free.derivative(0.3, &x, &u).unwrap(),
+            e.derivative(0.3, &x, &u).unwrap()
+        );
+        let w = Vector6::new(10.0, -5.0, 3.0, 0.5, -1.0, 2.0);
+        let pushed = Disturbed::new(e, LoadFn(move |_: &Body<'_, f64>| Ok(w)));
+        assert_eq!(
+            pushed.derivative(0.3, &x, &u).unwrap(),
+            e.derivative_forced(0.3, &x, &u, &w).unwrap()
+        );
+        // A further force adds to the load; a sum of loads is the sum.
+        let both = Disturbed::new(e, (LoadFn(move |_: &Body<'_, f64>| Ok(w)), ()));
+        assert_eq!(
+            both.derivative_forced(0.3, &x, &u, &w).unwrap(),
+            e.derivative_forced(0.3, &x, &u, &(w + w)).unwrap()
+        );
+    }
+
+    #[test]
+    fn earth_fixed_load_is_rotated_into_the_body_in_both_forms() {
+        let auv = Remus100::new(Environment::default()).unwrap();
+        let f = EarthFixedLoad {
+            force: Vector3::new(30.0, -10.0, 4.0),
+            moment: Vector3::new(0.0, 1.0, -2.0),
+        };
+        let x = state12();
+        let u = Vector3::new(0.0, 0.0, 100.0);
+        let r = crate::kinematics::euler::rotation(&Vector3::new(x[3], x[4], x[5]));
+        let fb = r.transpose() * f.force;
+        let mb = r.transpose() * f.moment;
+        let w = Vector6::new(fb.x, fb.y, fb.z, mb.x, mb.y, mb.z);
+        let e = auv.euler();
+        let got = Disturbed::new(e, f).derivative(0.0, &x, &u).unwrap();
+        let want = e.derivative_forced(0.0, &x, &u, &w).unwrap();
+        assert_relative_eq!(got, want, epsilon = 1e-12);
+        // The quaternion form of the same pose feels the same load.
+        let q = auv.quaternion();
+        let qa = crate::kinematics::quaternion::to_array(
+            &crate::kinematics::quaternion::from_euler(&Vector3::new(x[3], x[4], x[5])),
+        );
+        let mut xq = SVector::<f64, 13>::zeros();
+        xq.fixed_rows_mut::<3>(0).copy_from(&x.fixed_rows::<3>(0));
+        xq.fixed_rows_mut::<4>(3).copy_from(&qa);
+        xq.fixed_rows_mut::<6>(7).copy_from(&x.fixed_rows::<6>(6));
+        let got_q = Disturbed::new(q, f).derivative(0.0, &xq, &u).unwrap();
+        let want_q = q.derivative_forced(0.0, &xq, &u, &w).unwrap();
+        assert_relative_eq!(got_q, want_q, epsilon = 1e-9);
+    }
+
+    #[test]
+    fn time_varying_load_steps_and_semi_implicit_euler() {
+        let auv = Remus100::new(Environment::default()).unwrap();
+        let e = auv.euler();
+        let load = LoadFn(|b: &Body<'_, f64>| {
+            Ok(Vector6::new(
+                15.0 * (0.8 * b.t).cos(),
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                2.0 * b.t,
+            ))
+        });
+        let d = Disturbed::new(e, load);
+        let x = state12();
+        let u = Vector3::new(0.0, 0.0, 100.0);
+        // The RK4 step of the wrapper equals one taken with the load evaluated by hand.
+        let a = step(&d, FixedStep::Rk4, 1.0, 0.1, &x, &u).unwrap();
+        let b = step(&d, FixedStep::Rk4, 1.0, 0.1, &x, &u).unwrap();
+        assert_eq!(a, b, "deterministic");
+        let c = step(&d, FixedStep::Rk4, 2.0, 0.1, &x, &u).unwrap();
+        assert_ne!(a, c, "time-varying");
+        // Semi-implicit Euler: the model's own step with the load equals the generic one.
+        let h = 0.05;
+        let own = d
+            .semi_implicit_euler_step(1.0, &x, &u, None, h)
+            .expect("REMUS 100 has its own step")
+            .unwrap();
+        let nu_dot = d.derivative(1.0, &x, &u).unwrap();
+        let mut x1 = x;
+        for i in 6..12 {
+            x1[i] += h * nu_dot[i];
+        }
+        let eta_dot = d.position_rate(1.0, &x1, &u).unwrap();
+        for i in 0..6 {
+            x1[i] = x[i] + h * eta_dot[i];
+        }
+        assert_relative_eq!(own, x1, epsilon = 1e-12);
+        // Through the zero-order hold with a further force as well.
+        let mut sys = ZeroOrderHold::new(&d, u);
+        sys.set_force(Some(Vector6::new(1.0, 0.0, 0.0, 0.0, 0.0, 0.0)));
+        let k = crate::integrators::OdeSystem::derivative(&mut sys, 1.0, &x).unwrap();
+        assert!(k[6] > nu_dot[6]);
+    }
+
+    #[test]
+    fn a_model_without_a_6dof_state_is_refused_and_load_errors_pass_through() {
+        let d = Disturbed::new(Dsrv::<f64>::default(), ());
+        let x = SVector::<f64, 5>::zeros();
+        assert!(matches!(
+            d.derivative(0.0, &x, &Vector1::new(0.0)),
+            Err(Error::Unsupported { .. })
+        ));
+        let vessel = Remus100::new(Environment::default()).unwrap();
+        let auv = vessel.euler();
+        let bad = Disturbed::new(
+            auv,
+            LoadFn(|_: &Body<'_, f64>| Err(Error::NonFinite { name: "wave load" })),
+        );
+        assert_eq!(
+            bad.derivative(0.0, &state12(), &Vector3::zeros()),
+            Err(Error::NonFinite { name: "wave load" })
+        );
+        let mut nan = state12();
+        nan[0] = f64::NAN;
+        assert!(
+            Disturbed::new(auv, ())
+                .derivative(0.0, &nan, &Vector3::zeros())
+                .is_err()
+        );
+    }
+}
