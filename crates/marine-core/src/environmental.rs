@@ -155,15 +155,7 @@ impl<M, L> Disturbed<M, L> {
         M: Model<T, NX, NU>,
         L: EnvironmentalLoad<T>,
     {
-        let form = match (self.model.quaternion_index(), self.model.position_len()) {
-            (Some(3), 7) => AttitudeForm::Quaternion,
-            (None, 6) => AttitudeForm::Euler,
-            _ => {
-                return Err(Error::Unsupported {
-                    what: "an environmental load on a model without a 6-DOF state [eta; nu]",
-                });
-            }
-        };
+        let form = form_of(self.model.quaternion_index(), self.model.position_len())?;
         let body = body_from_state(form, t, x.as_slice(), &Current::default())?;
         self.load.load(&body)
     }
@@ -244,6 +236,64 @@ where
 
     fn position_len(&self) -> usize {
         self.model.position_len()
+    }
+}
+
+/// The erased form (feature `alloc`): a [`DynModel`](crate::model::DynModel) under a load, for
+/// a binding or a registry that holds models behind `Arc<dyn DynModel>`. Its runs step on heap
+/// vectors ([`simulate_dyn`](crate::model::simulate_dyn)); linearisation and trim are not
+/// offered (the load's time dependence has no trim).
+#[cfg(feature = "alloc")]
+impl<M: crate::model::DynModel, L: EnvironmentalLoad<f64>> crate::model::DynModel
+    for Disturbed<M, L>
+{
+    fn signature(&self) -> Signature {
+        self.model.signature()
+    }
+    fn n_x(&self) -> usize {
+        self.model.n_x()
+    }
+    fn n_u(&self) -> usize {
+        self.model.n_u()
+    }
+    fn quaternion_index(&self) -> Option<usize> {
+        self.model.quaternion_index()
+    }
+    fn position_len(&self) -> usize {
+        self.model.position_len()
+    }
+    fn input_limits(&self, i: usize) -> Option<(f64, f64)> {
+        self.model.input_limits(i)
+    }
+    /// `f(t, x, u, w + w(t, x))` into `xdot`.
+    fn derivative_into(
+        &self,
+        t: f64,
+        x: &[f64],
+        u: &[f64],
+        w: Option<&Vector6<f64>>,
+        xdot: &mut [f64],
+    ) -> Result<()> {
+        let form = form_of(self.model.quaternion_index(), self.model.position_len())?;
+        let body = body_from_state(form, t, x, &Current::default())?;
+        let load = self.load.load(&body)?;
+        let total = match w {
+            Some(w) => w + load,
+            None => load,
+        };
+        self.model.derivative_into(t, x, u, Some(&total), xdot)
+    }
+}
+
+/// The attitude form of a state `[η; ν; …]` from the model's quaternion index and position
+/// count; [`Error::Unsupported`] for a state without six degrees of freedom.
+fn form_of(quaternion: Option<usize>, positions: usize) -> Result<AttitudeForm> {
+    match (quaternion, positions) {
+        (Some(3), 7) => Ok(AttitudeForm::Quaternion),
+        (None, 6) => Ok(AttitudeForm::Euler),
+        _ => Err(Error::Unsupported {
+            what: "an environmental load on a model without a 6-DOF state [eta; nu]",
+        }),
     }
 }
 
@@ -390,5 +440,57 @@ mod tests {
                 .derivative(0.0, &nan, &Vector3::zeros())
                 .is_err()
         );
+    }
+
+    #[cfg(feature = "alloc")]
+    #[test]
+    fn the_erased_form_matches_the_fixed_size_one() {
+        use crate::model::{DynModel, erase};
+        let vessel = Remus100::new(Environment::default()).unwrap();
+        let load = EarthFixedLoad {
+            force: Vector3::new(30.0, -10.0, 4.0),
+            moment: Vector3::new(0.0, 1.0, -2.0),
+        };
+        let fixed = Disturbed::new(vessel.euler(), load);
+        let shared: alloc::sync::Arc<dyn DynModel + Send + Sync> =
+            erase(crate::model::Euler::<_, 12, 3>::new(vessel.clone()).unwrap()).into();
+        let dynamic = Disturbed::new(shared, load);
+        let x = state12();
+        let u = Vector3::new(0.0, 0.0, 100.0);
+        let mut xdot = [0.0; 12];
+        dynamic
+            .derivative_into(0.5, x.as_slice(), u.as_slice(), None, &mut xdot)
+            .unwrap();
+        assert_eq!(&xdot[..], fixed.derivative(0.5, &x, &u).unwrap().as_slice());
+        // A whole run through the erased form equals the fixed-size RK4 steps.
+        let inputs = [u; 3];
+        let flat: alloc::vec::Vec<f64> = inputs.iter().flat_map(|v| v.iter().copied()).collect();
+        let mut out = [0.0; 48];
+        dynamic
+            .simulate(FixedStep::Rk4, 0.0, 0.1, x.as_slice(), &flat, &mut out)
+            .unwrap();
+        let mut xs = x;
+        for k in 0..3 {
+            xs = step(&fixed, FixedStep::Rk4, 0.1 * k as f64, 0.1, &xs, &u).unwrap();
+            assert_relative_eq!(
+                &out[12 * (k + 1)..12 * (k + 2)],
+                xs.as_slice(),
+                epsilon = 1e-12
+            );
+        }
+        assert_eq!(dynamic.n_x(), 12);
+        let free = [true; 12];
+        let spec = crate::model::DynTrimSpec {
+            free_states: &free,
+            free_inputs: &[true; 3],
+            constrained: &free,
+            target: &[0.0; 12],
+            tolerance: 1e-9,
+            max_iterations: 10,
+        };
+        assert!(matches!(
+            dynamic.trim(x.as_slice(), u.as_slice(), &spec),
+            Err(Error::Unsupported { .. })
+        ));
     }
 }

@@ -7,6 +7,7 @@
 //! time (`Box<dyn Vessel>`) is run through [`VesselModel`] on heap vectors.
 
 use alloc::boxed::Box;
+use alloc::sync::Arc;
 use alloc::vec::Vec;
 
 use nalgebra::{DMatrix, DVector, Dyn, SMatrix, SVector, Vector6};
@@ -102,6 +103,66 @@ pub trait DynModel {
         simulate_dyn(self, method, t0, dt, x0, inputs, out)
     }
 }
+
+/// A shared or boxed erased model is one: every method forwards (so a binding's
+/// `Arc<dyn DynModel>` can be wrapped, e.g. by
+/// [`Disturbed`](crate::environmental::Disturbed)).
+macro_rules! forward_dyn_model {
+    ($ptr:ident) => {
+        impl<D: DynModel + ?Sized> DynModel for $ptr<D> {
+            fn signature(&self) -> Signature {
+                (**self).signature()
+            }
+            fn n_x(&self) -> usize {
+                (**self).n_x()
+            }
+            fn n_u(&self) -> usize {
+                (**self).n_u()
+            }
+            fn quaternion_index(&self) -> Option<usize> {
+                (**self).quaternion_index()
+            }
+            fn position_len(&self) -> usize {
+                (**self).position_len()
+            }
+            fn input_limits(&self, i: usize) -> Option<(f64, f64)> {
+                (**self).input_limits(i)
+            }
+            fn derivative_into(
+                &self,
+                t: f64,
+                x: &[f64],
+                u: &[f64],
+                w: Option<&Vector6<f64>>,
+                xdot: &mut [f64],
+            ) -> Result<()> {
+                (**self).derivative_into(t, x, u, w, xdot)
+            }
+            fn exact_jacobians(&self) -> bool {
+                (**self).exact_jacobians()
+            }
+            fn linearize(&self, x0: &[f64], u0: &[f64]) -> Result<DynLinear> {
+                (**self).linearize(x0, u0)
+            }
+            fn trim(&self, x0: &[f64], u0: &[f64], spec: &DynTrimSpec<'_>) -> Result<DynTrim> {
+                (**self).trim(x0, u0, spec)
+            }
+            fn simulate(
+                &self,
+                method: FixedStep,
+                t0: f64,
+                dt: f64,
+                x0: &[f64],
+                inputs: &[f64],
+                out: &mut [f64],
+            ) -> Result<()> {
+                (**self).simulate(method, t0, dt, x0, inputs, out)
+            }
+        }
+    };
+}
+forward_dyn_model!(Box);
+forward_dyn_model!(Arc);
 
 /// A linearisation with run-time sizes, from [`DynModel::linearize`] (the fixed-size
 /// counterpart is [`crate::linearization::LinearModel`]).
