@@ -1,6 +1,6 @@
 # Type stubs of the native extension (crates/marine-py). Checked by mypy.stubtest.
 import os
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any, final
 
 import numpy as np
@@ -415,8 +415,15 @@ class Simulator:
     """Fixed-step simulator of a Craft or a model (see ``marine_dynamics.Simulator``)."""
 
     def __new__(
-        cls, craft: _Model, dt: float, method: str = "rk4", attitude: str = "euler"
+        cls,
+        craft: _Model,
+        dt: float,
+        method: str = "rk4",
+        attitude: str = "euler",
+        load: Load | None = None,
     ) -> Simulator: ...
+    @property
+    def load(self) -> Load | None: ...
     @property
     def dt(self) -> float: ...
     @property
@@ -439,6 +446,19 @@ class Simulator:
     def rhs(self, t: float, x: ArrayLike, u: ArrayLike) -> _F: ...
     def simulate(self, x0: ArrayLike, inputs: ArrayLike, t0: float = 0.0) -> _F: ...
     def simulate_batch(self, x0: ArrayLike, inputs: ArrayLike, t0: float = 0.0) -> _F: ...
+
+# --- environmental.rs ------------------------------------------------------------------------
+@final
+class Load:
+    """A sum of environmental loads on a 6-DOF model (see ``marine_dynamics.environmental``)."""
+
+    @staticmethod
+    def earth_fixed(force: ArrayLike, moment: ArrayLike | None = None) -> Load: ...
+    def __add__(self, other: Load, /) -> Load: ...
+    def __radd__(self, other: Load, /) -> Load: ...
+    def __len__(self) -> int: ...
+
+def load_sum(loads: Sequence[Load]) -> Load: ...
 
 # --- hydro_functions.rs ----------------------------------------------------------------------
 def spheroid_mass(a: float, b: float, water_density: float | None = None) -> float: ...

@@ -107,12 +107,21 @@ class Simulator:
         The state form: ``[eta; nu; actuator states]`` with Euler angles (12 + k states for a
         6-DOF model; 3-DOF ship models have ``[x, y, psi, u, v, r, ...]``) or with a unit
         quaternion at index 3 (13 + k), for the models that have that form.
+    load : marine_dynamics.environmental.Load, optional
+        An environmental load ``w(t, eta, nu)`` (N, N m in the body frame) added at every
+        derivative, evaluated in Rust (see :mod:`marine_dynamics.environmental`); only for
+        models with a 6-DOF state.
     """
 
     def __init__(
-        self, craft: Model, dt: float, method: str = "rk4", attitude: str = "euler"
+        self,
+        craft: Model,
+        dt: float,
+        method: str = "rk4",
+        attitude: str = "euler",
+        load: _native.Load | None = None,
     ) -> None:
-        self._sim = _native.Simulator(craft, dt, method, attitude)
+        self._sim = _native.Simulator(craft, dt, method, attitude, load)
         # Immutable: read once, so that simulate adds as little as possible to the native call.
         self._dt = self._sim.dt
         self._n_u = self._sim.n_u
@@ -123,6 +132,11 @@ class Simulator:
     def craft(self) -> Model:
         """The simulated craft or model, as given."""
         return self._sim.craft
+
+    @property
+    def load(self) -> _native.Load | None:
+        """The environmental load applied at every derivative, or ``None``."""
+        return self._sim.load
 
     @property
     def dt(self) -> float:

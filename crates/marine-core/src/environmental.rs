@@ -42,6 +42,42 @@ impl<T: Real, L: EnvironmentalLoad<T> + ?Sized> EnvironmentalLoad<T> for &L {
     }
 }
 
+#[cfg(feature = "alloc")]
+impl<T: Real, L: EnvironmentalLoad<T> + ?Sized> EnvironmentalLoad<T> for alloc::boxed::Box<L> {
+    #[inline]
+    fn load(&self, body: &Body<'_, T>) -> Result<Vector6<T>> {
+        (**self).load(body)
+    }
+}
+
+#[cfg(feature = "alloc")]
+impl<T: Real, L: EnvironmentalLoad<T> + ?Sized> EnvironmentalLoad<T> for alloc::sync::Arc<L> {
+    #[inline]
+    fn load(&self, body: &Body<'_, T>) -> Result<Vector6<T>> {
+        (**self).load(body)
+    }
+}
+
+/// The sum of the loads of a slice (a run-time list of loads, e.g. behind `Arc`s).
+impl<T: Real, L: EnvironmentalLoad<T>> EnvironmentalLoad<T> for [L] {
+    #[inline]
+    fn load(&self, body: &Body<'_, T>) -> Result<Vector6<T>> {
+        let mut w = Vector6::zeros();
+        for l in self {
+            w += l.load(body)?;
+        }
+        Ok(w)
+    }
+}
+
+#[cfg(feature = "alloc")]
+impl<T: Real, L: EnvironmentalLoad<T>> EnvironmentalLoad<T> for alloc::vec::Vec<L> {
+    #[inline]
+    fn load(&self, body: &Body<'_, T>) -> Result<Vector6<T>> {
+        self.as_slice().load(body)
+    }
+}
+
 /// No load: `w = 0`.
 impl<T: Real> EnvironmentalLoad<T> for () {
     #[inline]

@@ -11,6 +11,7 @@ mod ballast;
 mod convert;
 mod craft;
 mod current;
+mod environmental; // issue 15 item 6: loads on a simulated model
 mod geodetic; // issue 14a: geodetic, QUEST, general quaternion product, small helpers
 mod hydro_functions;
 mod hydrodynamics;
@@ -51,5 +52,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     trim::register(m)?;
     geodetic::register(m)?; // issue 14a
     waves::register(m)?; // issue 15 item 1
+    environmental::register(m)?; // issue 15 item 6
     Ok(())
 }

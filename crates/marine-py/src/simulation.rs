@@ -9,6 +9,7 @@ use pyo3::types::PyTuple;
 use rayon::prelude::*;
 
 use crate::convert::{IntoPy, RealArg, array, core_err, marine_err, shape_text, zeros};
+use crate::environmental::{Load, disturbed};
 use crate::model::Core;
 use crate::models::{base, rhs};
 use crate::unit_checks::{self, Shaft};
@@ -24,6 +25,8 @@ pub struct Simulator {
     attitude: String,
     /// The model's shaft-speed inputs (the rpm-for-rad/s check of every input read).
     shafts: Vec<Shaft>,
+    /// The environmental load the model is under, if any (already inside `model`).
+    load: Option<Py<Load>>,
 }
 
 /// The stack level of a unit-check warning from a method: the caller of the Python `Simulator`
@@ -100,8 +103,14 @@ impl Simulator {
 #[pymethods]
 impl Simulator {
     #[new]
-    #[pyo3(signature = (craft, dt, method = "rk4", attitude = "euler"))]
-    fn new(craft: Bound<'_, PyAny>, dt: RealArg, method: &str, attitude: &str) -> PyResult<Self> {
+    #[pyo3(signature = (craft, dt, method = "rk4", attitude = "euler", load = None))]
+    fn new(
+        craft: Bound<'_, PyAny>,
+        dt: RealArg,
+        method: &str,
+        attitude: &str,
+        load: Option<Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
         let dt = dt.get_any("dt")?;
         let (model, repr, shafts) = {
             let m = base(&craft)?.get();
@@ -110,6 +119,22 @@ impl Simulator {
                 m.repr_text().to_string(),
                 m.shafts().to_vec(),
             )
+        };
+        let (model, load) = match load {
+            None => (model, None),
+            Some(l) => {
+                let l = l.cast_into::<Load>().map_err(|e| {
+                    marine_err(format!(
+                        "load must be a marine_dynamics Load, got {}",
+                        e.into_inner()
+                            .get_type()
+                            .name()
+                            .map(|n| n.to_string())
+                            .unwrap_or_default()
+                    ))
+                })?;
+                (disturbed(model, l.get())?, Some(l.unbind()))
+            }
         };
         if !(dt.is_finite() && dt > 0.0) {
             return Err(marine_err(format!("dt must be finite and > 0, got {dt}")));
@@ -123,7 +148,14 @@ impl Simulator {
             method,
             attitude: attitude.to_string(),
             shafts,
+            load,
         })
+    }
+
+    /// The environmental load applied at every derivative (`None` for none).
+    #[getter]
+    fn load<'py>(&self, py: Python<'py>) -> Option<Bound<'py, Load>> {
+        self.load.as_ref().map(|l| l.bind(py).clone())
     }
 
     #[getter]
@@ -334,14 +366,22 @@ impl Simulator {
                 s.dt.into_pyobject(py)?.into_any(),
                 s.method.name().into_pyobject(py)?.into_any(),
                 s.attitude.as_str().into_pyobject(py)?.into_any(),
+                match &s.load {
+                    Some(l) => l.bind(py).clone().into_any(),
+                    None => py.None().into_bound(py),
+                },
             ],
         )?;
         Ok((slf.get_type().into_any(), args))
     }
 
     fn __repr__(&self) -> String {
+        let load = match &self.load {
+            Some(l) => format!(", load={}", l.get().text()),
+            None => String::new(),
+        };
         format!(
-            "Simulator({}, dt={}, method={:?}, attitude={:?})",
+            "Simulator({}, dt={}, method={:?}, attitude={:?}{load})",
             self.repr,
             self.dt,
             self.method.name(),

@@ -93,7 +93,7 @@ pub const MAX_DISPERSION_ITERATIONS: usize = 50;
 /// use marine_core::waves::wave_number;
 /// let k: f64 = wave_number(0.5, f64::INFINITY, 9.81).unwrap();
 /// assert_eq!(k, 0.25 / 9.81);
-/// let k10 = wave_number(0.5, 10.0, 9.81).unwrap();     // shallower water, shorter waves
+/// let k10: f64 = wave_number(0.5, 10.0, 9.81).unwrap();     // shallower water, shorter waves
 /// assert!((9.81 * k10 * (k10 * 10.0).tanh() - 0.25).abs() < 1e-15);
 /// ```
 pub fn wave_number<T: Real>(omega: T, depth: T, g: T) -> Result<T> {
