@@ -17,6 +17,10 @@
 //! * [`WaveField`], [`WaveKinematics`], [`RegularWave`], [`wave_number`] (`field`): linear
 //!   (Airy) kinematics — elevation, particle velocity and acceleration, dynamic pressure — in
 //!   deep and finite water, and the interface sea states implement and wave loads consume.
+//! * [`SeaSpec`], [`Sea`], [`SeaView`], [`SeaComponent`] (`sea`) and [`WaveResponse`],
+//!   [`WaveFrequencyMotion`] (`response`): seeded long- and short-crested sea-state realisations
+//!   as sums of harmonics, and Fossen's linear wave-response model fitted to a spectrum with the
+//!   wave-frequency motion `η_WF` it drives.
 //! * [`encounter_frequency`], [`wave_frequencies`] (`encounter`): `ω_e = ω − ω² U cos χ / g`
 //!   and its multi-valued inverse (MSS `encounter`).
 //!
@@ -37,6 +41,8 @@
 mod encounter;
 pub mod field;
 pub mod peak;
+pub mod response;
+pub mod sea;
 mod special;
 mod spectra;
 mod spreading;
@@ -46,9 +52,15 @@ mod wind;
 pub use encounter::{WaveFrequencies, encounter_frequency, wave_frequencies};
 pub use field::{RegularWave, WaveField, WaveKinematics, wave_number};
 pub use peak::Peak;
+pub use response::{DiscreteWaveResponse, WaveFrequencyMotion, WaveResponse};
+#[cfg(feature = "alloc")]
+pub use sea::Sea;
+pub use sea::{DirectionSampling, SeaComponent, SeaSpec, SeaView};
 pub use spectra::{Spectrum, SpectrumKind, dnv_peak_enhancement};
 pub use spreading::{Spreading, SpreadingKind, directional_density};
 pub use wind::{significant_height_from_wind, wind_speed_from_significant_height};
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_sea;
