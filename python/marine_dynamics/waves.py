@@ -129,3 +129,135 @@ def dnv_peak_enhancement(hs: float, omega0: float) -> float:
     ``gamma = 5`` for ``kappa <= 3.6``, ``exp(5.75 - 1.15 kappa)`` up to 5, then 1.
     """
     return _native.dnv_peak_enhancement(hs, omega0)
+
+
+# --- Sea-state realisations and the linear wave-response model (issue 15 item 2) -------------
+#
+# Rust ``marine_core::waves::{sea, response}``. A :class:`Sea` is a seeded sum of Airy harmonics
+# drawn from a spectrum given MSS style (``spectrum_type`` 1-8 and ``parameters`` as MSS
+# ``waveSpectrum``); :class:`WaveResponse` is Fossen's ``h(s) = K s / (s^2 + 2 lambda w0 s +
+# w0^2)``; :func:`wave_frequency_motion` drives one per DOF to give ``eta_WF``.
+
+from typing import NamedTuple  # noqa: E402
+
+from ._native import WaveResponse  # noqa: E402
+
+__all__ += ["Sea", "SeaKinematics", "WaveResponse", "wave_frequency_motion"]
+
+
+class SeaKinematics(NamedTuple):
+    """Wave kinematics at one point for ``n`` times (NED, ``z`` down, SI units)."""
+
+    elevation: FloatArray
+    """Free-surface elevation (m, positive up), shape ``(n,)``."""
+    velocity: FloatArray
+    """Particle velocity (m/s), shape ``(n, 3)``."""
+    acceleration: FloatArray
+    """Particle local acceleration (m/s^2), shape ``(n, 3)``."""
+    dynamic_pressure: FloatArray
+    """Dynamic pressure per unit density (m^2/s^2), shape ``(n,)``."""
+
+
+class Sea:
+    """A seeded, reproducible long- or short-crested sea: a sum of linear (Airy) harmonics.
+
+    ``zeta(t, x, y) = sum a_i cos(k_i (x cos b_i + y sin b_i) - w_i t + phi_i)``,
+    ``a_i = sqrt(2 S(w_i) dw)``: ``frequencies`` equal bands over ``omega_range`` (default: where
+    ``S >= 1e-3 max S``), each frequency uniform inside its band so the record never repeats
+    (Fossen 2021, 10.2.1), phases uniform in ``[0, 2 pi)``, all from ``seed``.
+
+    * ``spectrum_type``, ``parameters``: as MSS ``waveSpectrum`` (e.g. ``7, [hs, w0, gamma]``
+      for JONSWAP); see :meth:`WaveSpectrum.from_mss`.
+    * ``direction`` (rad, from North): the main direction the waves travel *towards*.
+    * ``spreading``: ``None`` (long-crested), ``"cos_n"`` or ``"cos_2s"`` with ``exponent``.
+      ``directions=None`` draws one direction per harmonic from ``D`` (single summation: ergodic,
+      no phase locking, Jefferys 1987); an integer ``m`` uses MSS ``Wave_init``'s grid of ``m``
+      directions per frequency band (``frequencies * m`` harmonics).
+    * ``depth`` (m, ``inf`` deep water), ``gravity`` (m/s^2).
+
+    Same seed, same sea, bit for bit; bad input raises :class:`~marine_dynamics.MarineError`
+    naming the argument.
+    """
+
+    def __init__(
+        self,
+        spectrum_type: int,
+        parameters: ArrayLike,
+        direction: float = 0.0,
+        frequencies: int = 100,
+        spreading: str | None = None,
+        exponent: float = 2.0,
+        directions: int | None = None,
+        omega_range: tuple[float, float] | None = None,
+        depth: float = float("inf"),
+        seed: int = 0,
+        gravity: float = 9.81,
+    ) -> None:
+        self._sea = _native.Sea(
+            spectrum_type,
+            parameters,
+            direction,
+            frequencies,
+            spreading,
+            exponent,
+            directions,
+            omega_range,
+            depth,
+            seed,
+            gravity,
+        )
+
+    def elevation(self, t: ArrayLike, x: float = 0.0, y: float = 0.0) -> FloatArray:
+        """The elevation ``zeta(t, x, y)`` (m, positive up) at the times ``t`` (s, any shape)."""
+        return self._sea.elevation(t, x, y)
+
+    def kinematics(self, t: ArrayLike, point: ArrayLike) -> SeaKinematics:
+        """The kinematics at ``point = [x, y, z]`` (m, NED, ``z`` down) for the 1-D times ``t`` (s).
+
+        Above the mean surface (``z < 0``) the values of ``z = 0``, below the bed those of the bed.
+        """
+        return SeaKinematics(*self._sea.kinematics(t, point))
+
+    @property
+    def components(self) -> FloatArray:
+        """The harmonics, shape ``(n, 5)``: amplitude (m), omega (rad/s), k (rad/m), direction
+        (rad), phase (rad)."""
+        return self._sea.components
+
+    @property
+    def omega_range(self) -> tuple[float, float]:
+        """The frequency range (rad/s) the harmonics were drawn from."""
+        return self._sea.omega_range
+
+    def variance(self) -> float:
+        """The realisation's elevation variance ``sum a_i^2 / 2`` (m^2)."""
+        return self._sea.variance()
+
+    def significant_height(self) -> float:
+        """``4 sqrt(variance)`` (m)."""
+        return self._sea.significant_height()
+
+    def __len__(self) -> int:
+        return len(self._sea)
+
+    def __repr__(self) -> str:
+        return repr(self._sea)
+
+
+def wave_frequency_motion(
+    responses: WaveResponse | list[WaveResponse],
+    gains: ArrayLike,
+    dt: float,
+    n: int,
+    seed: int = 0,
+    stationary: bool = True,
+) -> FloatArray:
+    """The wave-frequency motion ``eta_WF`` (Fossen 2021, ch. 10: ``eta = eta_LF + eta_WF``).
+
+    One :class:`WaveResponse` for every DOF (or a list of six), each driven by its own white
+    noise, scaled by ``gains`` (6,) (m/m for x, y, z; rad/m for roll, pitch, yaw; 0 switches a
+    DOF off). Returns shape ``(n + 1, 6)`` sampled every ``dt`` (s), row 0 the start (drawn
+    from the stationary distribution, or rest if ``stationary=False``). Add it to the pose of a
+    low-frequency simulation sampled at the same times.
+    """
+    return _native.wave_frequency_motion(responses, gains, dt, n, seed, stationary)

@@ -23,6 +23,7 @@ mod maneuvering;
 mod model;
 mod models;
 mod rigid_body;
+mod sea; // issue 15 item 2: sea-state realisations, linear wave-response model, η_WF
 mod simulation;
 mod thrusters;
 mod trim;
@@ -51,5 +52,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     trim::register(m)?;
     geodetic::register(m)?; // issue 14a
     waves::register(m)?; // issue 15 item 1
+    sea::register(m)?; // issue 15 item 2
     Ok(())
 }

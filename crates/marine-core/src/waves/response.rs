@@ -247,13 +247,13 @@ impl<T: Real> WaveResponse<T> {
         let p = self.stationary_covariance();
         let q = p - phi * p * phi.transpose();
         let q12 = (q[(0, 1)] + q[(1, 0)]) / cst(2.0);
-        if !(q[(0, 0)] > T::zero()) {
+        if q[(0, 0)].partial_cmp(&T::zero()) != Some(core::cmp::Ordering::Greater) {
             return Err(Error::NotPositiveDefinite { name: "Q_d" });
         }
         let l11 = q[(0, 0)].sqrt();
         let l21 = q12 / l11;
         let r = q[(1, 1)] - l21 * l21;
-        if !(r > T::zero()) {
+        if r.partial_cmp(&T::zero()) != Some(core::cmp::Ordering::Greater) {
             return Err(Error::NotPositiveDefinite { name: "Q_d" });
         }
         Ok(DiscreteWaveResponse {

@@ -494,12 +494,72 @@ impl<T: Real> SeaComponent<T> {
     }
 }
 
+/// `(sin θ, cos θ)` without a library call: Cody–Waite reduction by `π/2` in three parts
+/// (fdlibm's `pio2_1`, `pio2_2`, `pio2_3`; exact for `|θ| < 2²⁰ π/2`, beyond it the error stays
+/// at the `|θ| 2⁻⁵³` that `θ = k·x − ω t + φ` carries anyway) and fdlibm's `__kernel_sin` /
+/// `__kernel_cos` minimax polynomials on `[−π/4, π/4]` (Sun Microsystems, fdlibm 5.3; below 1
+/// ulp there), then the quadrant. About twice as fast as the two calls `sin`, `cos`; checked
+/// against them in the tests to a few ulp.
+#[inline(always)]
+#[allow(clippy::excessive_precision)] // fdlibm's constants, digit for digit
+fn sin_cos_fast<T: Real>(x: T) -> (T, T) {
+    const PIO2_1: f64 = 1.570_796_326_734_125_614_17e0;
+    const PIO2_2: f64 = 6.077_100_506_303_965_976_6e-11;
+    const PIO2_3: f64 = 2.022_266_248_711_166_455_8e-21;
+    const PIO2_3T: f64 = 8.478_427_660_368_899_569_97e-32;
+    const S1: f64 = -1.666_666_666_666_663_243_48e-1;
+    const S2: f64 = 8.333_333_333_322_489_461_24e-3;
+    const S3: f64 = -1.984_126_982_985_794_931_22e-4;
+    const S4: f64 = 2.755_731_370_707_006_767_89e-6;
+    const S5: f64 = -2.505_076_025_340_686_341_95e-8;
+    const S6: f64 = 1.589_690_995_211_550_102_21e-10;
+    const C1: f64 = 4.166_666_666_666_660_190_37e-2;
+    const C2: f64 = -1.388_888_888_887_410_957_49e-3;
+    const C3: f64 = 2.480_158_728_947_672_941_97e-5;
+    const C4: f64 = -2.755_731_435_139_066_330_35e-7;
+    const C5: f64 = 2.087_572_321_298_174_827_07e-9;
+    const C6: f64 = -1.135_964_755_778_819_482_94e-11;
+    let q = (x * cst::<T>(core::f64::consts::FRAC_2_PI)).round();
+    let r = x
+        - q * cst::<T>(PIO2_1)
+        - q * cst::<T>(PIO2_2)
+        - q * cst::<T>(PIO2_3)
+        - q * cst::<T>(PIO2_3T);
+    let z = r * r;
+    let s = r + r
+        * z
+        * (cst::<T>(S1)
+            + z * (cst::<T>(S2)
+                + z * (cst::<T>(S3) + z * (cst::<T>(S4) + z * (cst::<T>(S5) + z * cst::<T>(S6))))));
+    let half = cst::<T>(0.5);
+    let hz = half * z;
+    let w = T::one() - hz;
+    let poly = z
+        * z
+        * (cst::<T>(C1)
+            + z * (cst::<T>(C2)
+                + z * (cst::<T>(C3) + z * (cst::<T>(C4) + z * (cst::<T>(C5) + z * cst::<T>(C6))))));
+    let c = w + (((T::one() - w) - hz) + poly);
+    // Quadrant q mod 4 ∈ {0, 1, 2, 3}.
+    let four = cst::<T>(4.0);
+    let m = q - four * (q / four).floor();
+    if m < half {
+        (s, c)
+    } else if m < cst(1.5) {
+        (c, -s)
+    } else if m < cst(2.5) {
+        (-s, -c)
+    } else {
+        (-c, s)
+    }
+}
+
 /// `Σ aᵢ cos θᵢ` (m) over `components`.
 #[inline]
 pub fn elevation_of<T: Real>(components: &[SeaComponent<T>], t: T, x: T, y: T) -> T {
     let mut z = T::zero();
     for c in components {
-        z += c.amplitude * c.theta(t, x, y).cos();
+        z += c.amplitude * sin_cos_fast(c.theta(t, x, y)).1;
     }
     z
 }
@@ -519,7 +579,7 @@ pub fn kinematics_of<T: Real>(
     let (mut el, mut uh_x, mut uh_y, mut w) = (zero, zero, zero, zero);
     let (mut ax, mut ay, mut az, mut pd) = (zero, zero, zero, zero);
     for c in components {
-        let (s_th, c_th) = c.theta(t, p.x, p.y).sin_cos();
+        let (s_th, c_th) = sin_cos_fast(c.theta(t, p.x, p.y));
         let (f_c, f_s, f_p) = if c.k == zero {
             (zero, zero, one)
         } else if c.depth.is_finite() {
@@ -643,5 +703,30 @@ impl<T: Real> WaveField<T> for Sea<T> {
     #[inline]
     fn kinematics(&self, t: T, p: &Vector3<T>) -> WaveKinematics<T> {
         kinematics_of(&self.components, t, p)
+    }
+}
+
+#[cfg(test)]
+mod kernel_tests {
+    use super::sin_cos_fast;
+
+    /// Against `std`'s `sin`, `cos` over phases a sea meets (|θ| up to 10⁷ rad).
+    #[test]
+    fn fast_sin_cos_agrees_with_std() {
+        let mut worst = 0.0f64;
+        let mut x: f64 = -3.0e3;
+        for i in 0..400_000 {
+            let (s, c) = sin_cos_fast(x);
+            worst = worst.max((s - x.sin()).abs()).max((c - x.cos()).abs());
+            x += 0.015 + 1e-9 * i as f64;
+        }
+        assert!(worst < 4.0 * f64::EPSILON, "{worst:e}");
+        for &x in &[1e5f64, 1.234e6, 9.9e6, -7.7e6, 0.0, -0.0, 1e-300] {
+            let (s, c) = sin_cos_fast(x);
+            assert!((s - x.sin()).abs() < 1e-15 * x.abs().max(1.0), "{x}");
+            assert!((c - x.cos()).abs() < 1e-15 * x.abs().max(1.0), "{x}");
+        }
+        let (s, c) = sin_cos_fast(1.3f32);
+        assert!((s - 1.3f32.sin()).abs() < 4e-7 && (c - 1.3f32.cos()).abs() < 4e-7);
     }
 }
