@@ -84,7 +84,7 @@ pub enum DirectionSampling {
 /// ```
 /// use marine_core::random::Rng;
 /// use marine_core::waves::{SeaSpec, Spectrum, WaveField};
-/// let spec = SeaSpec::new(Spectrum::jonswap(2.5, 0.8, 3.3).unwrap(), 0.5).frequencies(100);
+/// let spec = SeaSpec::new(Spectrum::<f64>::jonswap(2.5, 0.8, 3.3).unwrap(), 0.5).frequencies(100);
 /// let sea = spec.build(&mut Rng::new(1)).unwrap();
 /// let again = spec.build(&mut Rng::new(1)).unwrap();
 /// assert_eq!(sea.elevation(12.0, 3.0, 4.0), again.elevation(12.0, 3.0, 4.0)); // bit for bit
@@ -628,7 +628,7 @@ pub fn variance_of<T: Real>(components: &[SeaComponent<T>]) -> T {
 /// ```
 /// use marine_core::random::Rng;
 /// use marine_core::waves::{SeaComponent, SeaSpec, SeaView, Spectrum, WaveField};
-/// let spec = SeaSpec::new(Spectrum::jonswap(2.0, 0.9, 3.3).unwrap(), 0.0).frequencies(32);
+/// let spec = SeaSpec::new(Spectrum::<f64>::jonswap(2.0, 0.9, 3.3).unwrap(), 0.0).frequencies(32);
 /// let mut buf = [SeaComponent::still(); 32];          // on the stack
 /// spec.fill(&mut Rng::new(9), &mut buf).unwrap();
 /// let sea = SeaView::new(&buf);
