@@ -37,6 +37,21 @@ fn bench(c: &mut Criterion) {
             black_box(finite.kinematics(black_box(t), black_box(&p)))
         })
     });
+    // Calibration on this machine: 100 calls of std's cos on the same phases (the floor of a
+    // library-trig implementation), to report the sea's cost as a ratio.
+    let phases: Vec<f64> = deep.components().iter().map(|c| c.phase).collect();
+    let omegas: Vec<f64> = deep.components().iter().map(|c| c.omega).collect();
+    c.bench_function("baseline_100_std_cos", |b| {
+        b.iter(|| {
+            t += 0.01;
+            let tt = black_box(t);
+            let mut z = 0.0;
+            for (p, w) in phases.iter().zip(&omegas) {
+                z += (p - w * tt).cos();
+            }
+            black_box(z)
+        })
+    });
     let m = WaveResponse::fit(&s).unwrap();
     let mut wf = WaveFrequencyMotion::uniform(m, [0.1, 0.1, 1.0, 0.05, 0.02, 0.01], 0.1).unwrap();
     let mut rng = Rng::new(2);
