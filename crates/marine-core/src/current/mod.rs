@@ -6,6 +6,32 @@
 //! `ν̇_c = [−S(ω) Rᵀ v_cⁿ; 0₃]`. The regressor forms model the current instead as a disturbance
 //! `τ_C` on the left-hand side, merged with the restoring forces into the "persistent" terms that
 //! act on a vehicle at rest.
+//!
+//! Currents that vary:
+//!
+//! * [`GaussMarkov`], [`GaussMarkovCurrent`] (`gauss_markov`): Fossen's first-order
+//!   Gauss–Markov speed, direction (and vertical component) `V̇_c + μ V_c = w` with limits,
+//!   seeded and reproducible, exact and Euler discretisations, Fossen's limiter.
+//! * [`PowerLaw`], [`DepthScaled`], [`TabulatedProfile`] (`profile`): depth profiles for
+//!   underwater vehicles, the 1/7 power law and the linear wind-generated profile of
+//!   DNV-RP-C205 §4.1.4, and measured profiles on slices.
+//! * [`CurrentField`], [`CurrentState`], [`CurrentSegment`], [`CurrentSeries`],
+//!   [`current_acceleration_varying`], [`current_in_body_field`] (`varying`): any current
+//!   `v_cⁿ(t, p)` in the relative-velocity equations,
+//!   `ν̇_c = [−S(ω) Rᵀ v_cⁿ + Rᵀ (∂v_cⁿ/∂t + ∂v_cⁿ/∂z ż); 0₃]`.
+//!
+//! Everything here is `no_std` and allocation-free.
+
+pub mod gauss_markov;
+pub mod profile;
+pub mod varying;
+
+pub use gauss_markov::{Discretisation, GaussMarkov, GaussMarkovCurrent, Limiter};
+pub use profile::{DepthScaled, PowerLaw, TabulatedProfile};
+pub use varying::{
+    CurrentField, CurrentSegment, CurrentSeries, CurrentState, current_acceleration_varying,
+    current_in_body_field,
+};
 
 use nalgebra::{Matrix3, SMatrix, Vector3, Vector6};
 
@@ -108,81 +134,4 @@ pub fn persistent_regressor_ned<T: Real>(r: &Matrix3<T>) -> SMatrix<T, 6, 9> {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::kinematics::euler;
-    use approx::assert_relative_eq;
-    use nalgebra::SVector;
-    use proptest::prelude::*;
-
-    /// Restoring forces from first principles: g = −[Rᵀ(f_g + f_b); r_g × Rᵀf_g + r_b × Rᵀf_b].
-    fn restoring(
-        r: &Matrix3<f64>,
-        w: f64,
-        b: f64,
-        rg: &Vector3<f64>,
-        rb: &Vector3<f64>,
-    ) -> Vector6<f64> {
-        let fg = r.transpose() * Vector3::new(0.0, 0.0, w);
-        let fb = r.transpose() * Vector3::new(0.0, 0.0, -b);
-        let f = -(fg + fb);
-        let m = -(rg.cross(&fg) + rb.cross(&fb));
-        Vector6::new(f.x, f.y, f.z, m.x, m.y, m.z)
-    }
-
-    fn angles() -> impl Strategy<Value = Vector3<f64>> {
-        (-3.0..3.0f64, -1.5..1.5f64, -3.0..3.0f64).prop_map(|(a, b, c)| Vector3::new(a, b, c))
-    }
-
-    proptest! {
-        #[test]
-        fn current_acceleration_is_the_rate_of_the_body_current(t in angles(), w in prop::array::uniform3(-0.5..0.5f64)) {
-            // Rotate with constant body rate ω and difference Rᵀ v_c.
-            let vc = Vector3::new(0.4, -0.3, 0.05);
-            let omega = Vector3::from(w);
-            let nu = Vector6::new(1.0, 0.0, 0.0, omega.x, omega.y, omega.z);
-            let r0 = euler::rotation(&t);
-            let h = 1e-6;
-            let rot = |s: f64| r0 * nalgebra::Rotation3::from_scaled_axis(omega * s).matrix();
-            let fd = (current_velocity(&rot(h), &vc) - current_velocity(&rot(-h), &vc)) / (2.0 * h);
-            assert_relative_eq!(current_acceleration(&nu, &r0, &vc), fd, epsilon = 1e-8);
-        }
-
-        #[test]
-        fn persistent_regressors_reproduce_restoring_plus_current(t in angles(), c in prop::array::uniform6(-10.0..10.0f64)) {
-            let r = euler::rotation(&t);
-            let (w, b) = (300.0, 310.0);
-            let (rg, rb) = (Vector3::new(0.01, -0.02, 0.05), Vector3::new(0.0, 0.01, -0.01));
-            let g = restoring(&r, w, b, &rg, &rb);
-            // The restoring regressor part checks the sign of the first column.
-            let m = rg * w - rb * b;
-            let tau_c_body = Vector6::from(c);
-            let mut theta = SVector::<f64, 10>::zeros();
-            theta[0] = w - b;
-            theta.fixed_rows_mut::<3>(1).copy_from(&m);
-            theta.fixed_rows_mut::<6>(4).copy_from(&tau_c_body);
-            assert_relative_eq!(persistent_regressor_body(&r) * theta, g + tau_c_body, epsilon = 1e-9);
-            // Current constant in {n}.
-            let (fc, mc) = (Vector3::new(c[0], c[1], c[2]), Vector3::new(c[3], c[4], c[5]));
-            let tau_c = disturbance_regressor(&r) * Vector6::new(fc.x, fc.y, fc.z, mc.x, mc.y, mc.z);
-            let mut th = SVector::<f64, 9>::zeros();
-            th.fixed_rows_mut::<3>(0).copy_from(&m);
-            th.fixed_rows_mut::<3>(3).copy_from(&(fc - Vector3::z() * (w - b)));
-            th.fixed_rows_mut::<3>(6).copy_from(&mc);
-            assert_relative_eq!(persistent_regressor_ned(&r) * th, g + tau_c, epsilon = 1e-9);
-        }
-    }
-
-    #[test]
-    fn relative_velocity_removes_the_current_in_body_axes() {
-        // Heading east (ψ = 90°) in a current flowing north: the current is on the port side.
-        let r = euler::rotation(&Vector3::new(0.0, 0.0, core::f64::consts::FRAC_PI_2));
-        let nu = Vector6::new(2.0, 0.0, 0.0, 0.0, 0.0, 0.1);
-        let nu_r = relative_velocity(&nu, &r, &Vector3::new(1.0, 0.0, 0.0));
-        assert_relative_eq!(
-            nu_r,
-            Vector6::new(2.0, 1.0, 0.0, 0.0, 0.0, 0.1),
-            epsilon = 1e-12
-        );
-    }
-}
+mod tests;
