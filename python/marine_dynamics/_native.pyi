@@ -409,6 +409,48 @@ def current_acceleration(nu: ArrayLike, r: ArrayLike, v_c_ned: ArrayLike) -> _F:
 def current_disturbance_regressor(r: ArrayLike) -> _F: ...
 def current_persistent_regressor_body(r: ArrayLike) -> _F: ...
 def current_persistent_regressor_ned(r: ArrayLike) -> _F: ...
+def gauss_markov_check(
+    mu: float,
+    sigma: float,
+    mean: float,
+    lower: float,
+    upper: float,
+    limiter: str = "reverse",
+    method: str = "exact",
+) -> tuple[float, float]: ...
+def gauss_markov_coefficients(
+    params: tuple[float, float, float, float, float, str, str], h: float
+) -> tuple[float, float]: ...
+def gauss_markov_autocovariance(
+    params: tuple[float, float, float, float, float, str, str], tau: ArrayLike
+) -> _F: ...
+def gauss_markov_simulate(
+    params: tuple[float, float, float, float, float, str, str],
+    t: ArrayLike,
+    x0: float,
+    seed: int,
+) -> _F: ...
+def gauss_markov_current_simulate(
+    speed: tuple[float, float, float, float, float, str, str],
+    direction: tuple[float, float, float, float, float, str, str],
+    vertical: tuple[float, float, float, float, float, str, str],
+    initial: ArrayLike,
+    t: ArrayLike,
+    seed: int,
+) -> _F: ...
+def power_law_profile(depth: float, exponent: float, z: ArrayLike) -> tuple[_F, _F]: ...
+def depth_scaled_current(
+    speed: float, direction: float, vertical: float, depth: float, exponent: float, z: ArrayLike
+) -> tuple[_F, _F]: ...
+def tabulated_profile(
+    depth: ArrayLike, speed: ArrayLike, direction: ArrayLike, z: ArrayLike
+) -> tuple[_F, _F]: ...
+def current_series(
+    time: ArrayLike, speed: ArrayLike, direction: ArrayLike, vertical: ArrayLike, t: ArrayLike
+) -> tuple[_F, _F]: ...
+def current_acceleration_varying(
+    nu: ArrayLike, r: ArrayLike, v_c_ned: ArrayLike, v_c_ned_dot: ArrayLike
+) -> _F: ...
 
 @final
 class Simulator:

@@ -351,6 +351,10 @@ pub struct GaussMarkovCurrent<T: Real = f64> {
     current: Current<T>,
     t_previous: T,
     previous: Current<T>,
+    /// The step of the cached coefficients (0: none yet) and the coefficients of the three
+    /// processes for it, so that a fixed step costs no `exp` or `sqrt`.
+    h_cached: T,
+    coefficients: [(T, T); 3],
 }
 
 impl<T: Real> GaussMarkovCurrent<T> {
@@ -411,6 +415,8 @@ impl<T: Real> GaussMarkovCurrent<T> {
             current: initial,
             t_previous: T::zero(),
             previous: initial,
+            h_cached: T::zero(),
+            coefficients: [(T::one(), T::zero()); 3],
         })
     }
 
@@ -435,9 +441,15 @@ impl<T: Real> GaussMarkovCurrent<T> {
     /// [`Error::NonFinite`] or [`Error::OutOfRange`] (`h`) for a step that is not finite and
     /// `> 0`; the state is then unchanged.
     pub fn step(&mut self, h: T) -> Result<Current<T>> {
-        let cs = self.speed.coefficients(h)?;
-        let cd = self.direction.coefficients(h)?;
-        let cv = self.vertical.coefficients(h)?;
+        if h != self.h_cached {
+            self.coefficients = [
+                self.speed.coefficients(h)?,
+                self.direction.coefficients(h)?,
+                self.vertical.coefficients(h)?,
+            ];
+            self.h_cached = h;
+        }
+        let [cs, cd, cv] = self.coefficients;
         let t1 = self.t + h;
         if !t1.is_finite() {
             return Err(Error::NonFinite { name: "t + h" });

@@ -90,11 +90,20 @@ impl<T: Real> PowerLaw<T> {
     /// is constant). For `α < 1` it grows without bound towards the seabed: the power law has
     /// infinite shear at `z = h` (where it is set to 0, the one-sided value below the bed).
     pub fn slope(&self, z: T) -> T {
-        if z <= T::zero() || z >= self.depth {
-            T::zero()
+        self.factor_and_slope(z).1
+    }
+
+    /// `(f(z), df/dz)` with one power: `df/dz = −(α/h) f / q`, `q = (h − z)/h`.
+    #[inline]
+    pub fn factor_and_slope(&self, z: T) -> (T, T) {
+        if z <= T::zero() {
+            (T::one(), T::zero())
+        } else if z >= self.depth {
+            (T::zero(), T::zero())
         } else {
-            -(self.exponent / self.depth)
-                * ((self.depth - z) / self.depth).powf(self.exponent - T::one())
+            let q = (self.depth - z) / self.depth;
+            let f = q.powf(self.exponent);
+            (f, -(self.exponent / self.depth) * f / q)
         }
     }
 }
@@ -123,7 +132,7 @@ pub struct DepthScaled<F, T: Real = f64> {
 impl<T: Real, F: CurrentField<T>> CurrentField<T> for DepthScaled<F, T> {
     fn at(&self, t: T, position: &Vector3<T>) -> CurrentState<T> {
         let s = self.surface.at(t, position);
-        let (f, df) = (self.law.factor(position.z), self.law.slope(position.z));
+        let (f, df) = self.law.factor_and_slope(position.z);
         CurrentState {
             velocity: s.velocity * f,
             rate: s.rate * f,
