@@ -35,7 +35,10 @@ fn bench(c: &mut Criterion) {
     let times: Vec<f64> = (0..1000).map(|k| 0.5 * k as f64).collect();
     let series = CurrentSeries::new(&times, &s, &d, &v).unwrap();
     let z = [0.0, 15.0, 25.0, 50.0, 80.0, 120.0];
-    let (sp, b) = ([0.3, 0.2, 0.25, 0.1, 0.05, 0.0], [1.0, 1.4, 2.0, 2.2, 2.3, 2.3]);
+    let (sp, b) = (
+        [0.3, 0.2, 0.25, 0.1, 0.05, 0.0],
+        [1.0, 1.4, 2.0, 2.2, 2.3, 2.3],
+    );
     let table = TabulatedProfile::new(&z, &sp, &b).unwrap();
     let field = (
         DepthScaled {
