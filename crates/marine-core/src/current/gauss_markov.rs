@@ -45,7 +45,10 @@
 //!   increment is wider than the distance to the *other* limit; then (only then, an addition
 //!   to Fossen) the value is clamped to the nearer limit, so the state never leaves
 //!   `[x_min, x_max]`.
-//! * [`Limiter::Clamp`]: `x_{k+1} = min(max(x_{k+1}, x_min), x_max)`.
+//! * [`Limiter::Clamp`]: `x_{k+1} = min(max(x_{k+1}, x_min), x_max)`. This is what MSS's
+//!   scripts do (`SIMnpsauv.m`: `Vc = sat(Vc + 0.05 h randn, 1.0)`, a clamp to `±1`, with
+//!   `μ = 0`); MSS has no Gauss–Markov current function of its own, so there are no MSS
+//!   reference vectors here (its draws come from Octave's `randn` anyway).
 //!
 //! With limits, the stationary law is no longer Gaussian and the closed forms above hold only
 //! while the limits are far (many `σ/√(2μ)`) from the mean.
