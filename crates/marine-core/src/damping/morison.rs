@@ -181,6 +181,31 @@ impl<T: Real> MorisonMember<T> {
         })
     }
 
+    /// The member centre `r` (m, relative to CO in `{b}`).
+    pub fn position(&self) -> Vector3<T> {
+        self.position
+    }
+
+    /// The unit axis `e` (in `{b}`).
+    pub fn axis(&self) -> Unit<Vector3<T>> {
+        self.axis
+    }
+
+    /// The diameter `D` (m).
+    pub fn diameter(&self) -> T {
+        self.diameter
+    }
+
+    /// The length `L` (m).
+    pub fn length(&self) -> T {
+        self.length
+    }
+
+    /// How the drag coefficient is found.
+    pub fn drag_coefficient(&self) -> DragCoefficient<T> {
+        self.drag_coefficient
+    }
+
     /// The cross-flow velocity `U_n = U − (U·e) e` at the member centre (m/s), with
     /// `U = v + ω × r` from the relative body velocity `ν_r` (m/s, rad/s).
     pub fn cross_flow_velocity(&self, nu_r: &Vector6<T>) -> Vector3<T> {
