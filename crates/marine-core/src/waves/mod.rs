@@ -17,6 +17,9 @@
 //! * [`WaveField`], [`WaveKinematics`], [`RegularWave`], [`wave_number`] (`field`): linear
 //!   (Airy) kinematics — elevation, particle velocity and acceleration, dynamic pressure — in
 //!   deep and finite water, and the interface sea states implement and wave loads consume.
+//! * [`loads`]: wave loads without frequency-domain data — Morison loads on slender members
+//!   ([`loads::WaveMember`], the members of the Morison damping) and Froude–Krylov loads on
+//!   submerged bodies, box barges and vertical cylinders — as the external force `w` in `{b}`.
 //! * [`encounter_frequency`], [`wave_frequencies`] (`encounter`): `ω_e = ω − ω² U cos χ / g`
 //!   and its multi-valued inverse (MSS `encounter`).
 //!
@@ -36,6 +39,7 @@
 
 mod encounter;
 pub mod field;
+pub mod loads;
 pub mod peak;
 mod special;
 mod spectra;
