@@ -1338,3 +1338,59 @@ def wave_frequencies(omega_e: float, speed: float, chi: float, gravity: float = 
 def significant_height_from_wind(wind_speed: ArrayLike, gravity: float = ...) -> _F: ...
 def wind_speed_from_significant_height(hs: ArrayLike, gravity: float = ...) -> _F: ...
 def dnv_peak_enhancement(hs: float, omega0: float) -> float: ...
+
+# --- issue 15 item 3: wave loads, Morison and Froude-Krylov (crates/marine-py/src/wave_loads.rs)
+def wave_loads_morison(
+    position: ArrayLike,
+    axis: ArrayLike,
+    diameter: float,
+    length: float,
+    drag_coefficient: float | None,
+    added_mass_coefficient: float,
+    order: int,
+    segments: int,
+    t: ArrayLike,
+    eta: ArrayLike,
+    nu: ArrayLike,
+    waves: ArrayLike,
+    depth: float = ...,
+    excess: bool = ...,
+    water_density: float | None = ...,
+    gravity: float | None = ...,
+    kinematic_viscosity: float | None = ...,
+    current_speed: float = ...,
+    current_direction: float = ...,
+) -> _F: ...
+def wave_loads_morison_added_mass(
+    position: ArrayLike,
+    axis: ArrayLike,
+    diameter: float,
+    length: float,
+    added_mass_coefficient: float,
+    order: int,
+    segments: int,
+    eta: ArrayLike,
+    water_density: float | None = ...,
+) -> _F: ...
+def wave_loads_body_check(
+    kind: str,
+    centre: ArrayLike,
+    dimensions: ArrayLike,
+    order: int = ...,
+    segments: int = ...,
+    angles: int = ...,
+) -> None: ...
+def wave_loads_froude_krylov(
+    kind: str,
+    centre: ArrayLike,
+    dimensions: ArrayLike,
+    order: int,
+    segments: int,
+    angles: int,
+    t: ArrayLike,
+    eta: ArrayLike,
+    waves: ArrayLike,
+    depth: float = ...,
+    water_density: float | None = ...,
+    gravity: float | None = ...,
+) -> _F: ...

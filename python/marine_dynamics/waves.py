@@ -129,3 +129,241 @@ def dnv_peak_enhancement(hs: float, omega0: float) -> float:
     ``gamma = 5`` for ``kappa <= 3.6``, ``exp(5.75 - 1.15 kappa)`` up to 5, then 1.
     """
     return _native.dnv_peak_enhancement(hs, omega0)
+
+
+# ==== Wave loads (issue 15 item 3): Morison and Froude-Krylov ===================================
+# Rust ``marine_core::waves::loads``. A sea is given as regular components, an array of shape
+# (4,) or (n, 4) with rows ``[amplitude (m), omega (rad/s), direction (rad, towards, from North),
+# phase (rad)]`` (linear superposition). Loads are ``[X, Y, Z, K, M, N]`` (N, N m) in {b} about
+# CO, the external force ``w`` of ``Model.derivative(x, u, t, w=...)``.
+
+from typing import Any  # noqa: E402
+
+from .damping import MorisonMember as _MorisonMember  # noqa: E402
+
+__all__ += [
+    "BoxHull",
+    "CylinderHull",
+    "SubmergedVolume",
+    "WaveMember",
+]
+
+
+class WaveMember:
+    """A slender member loaded by waves (Morison et al. 1950; Faltinsen 1990 ch. 7; DNV-RP-C205 6).
+
+    Per unit length, normal to the axis: ``f = rho C_M A du_n/dt + 1/2 rho C_D D |u_n - v_n|
+    (u_n - v_n)``, ``A = pi D^2/4``, ``C_M = 1 + C_A``, with the water velocity ``u`` (waves plus
+    current) and the member's own velocity ``v = R (v_o + omega x r)``, integrated by
+    Gauss-Legendre quadrature over the part below the mean surface ``z = 0``. The added-mass term
+    ``-rho C_A A dv_n/dt`` is not in the load: it is :meth:`added_mass`, to add to the craft's
+    ``M_A`` unless ``M_A`` already contains the member.
+
+    Parameters
+    ----------
+    member : MorisonMember
+        The member of the Morison damping (geometry and ``C_D``; the default ``C_D`` is the
+        cylinder's ``C_D(Re)``).
+    added_mass_coefficient : float
+        ``C_A >= 0`` (1 for a circular cylinder in potential flow).
+    order, segments : int
+        Gauss-Legendre points per segment (1 to 8) and segments (1 to 64) along the wetted part.
+    """
+
+    def __init__(
+        self,
+        member: _MorisonMember,
+        added_mass_coefficient: float = 1.0,
+        order: int = 8,
+        segments: int = 1,
+    ) -> None:
+        if not isinstance(member, _MorisonMember):
+            raise _native.MarineError(
+                f"member must be a MorisonMember, got {type(member).__name__}"
+            )
+        self._member = member
+        self._ca = added_mass_coefficient
+        self._order = order
+        self._segments = segments
+        # Validate once (raises MarineError naming the argument).
+        self.added_mass(np.zeros(6))
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (WaveMember, (self._member, self._ca, self._order, self._segments))
+
+    @property
+    def member(self) -> _MorisonMember:
+        """The member."""
+        return self._member
+
+    def load(
+        self,
+        t: ArrayLike,
+        eta: ArrayLike,
+        nu: ArrayLike,
+        waves: ArrayLike,
+        *,
+        depth: float = np.inf,
+        excess: bool = False,
+        water_density: float | None = None,
+        gravity: float | None = None,
+        kinematic_viscosity: float | None = None,
+        current_speed: float = 0.0,
+        current_direction: float = 0.0,
+    ) -> FloatArray:
+        """The load ``[F; M]`` (N, N m) in {b} about CO.
+
+        Parameters
+        ----------
+        t : float or array_like, shape (n,)
+            Time(s) (s).
+        eta, nu : array_like, shape (6,) or (n, 6)
+            Pose ``[x, y, z, phi, theta, psi]`` (m, rad) and velocity over ground
+            ``[u, v, w, p, q, r]`` (m/s, rad/s), held or one row per time.
+        waves : array_like, shape (4,) or (m, 4)
+            Regular components ``[amplitude, omega, direction, phase]``.
+        depth : float
+            Water depth (m), ``inf`` for deep water.
+        excess : bool
+            ``True``: the load minus its still-water value (waves removed, current kept), for a
+            craft whose damping already contains this member.
+        water_density, gravity, kinematic_viscosity : float, optional
+            Default: the ``Environment`` defaults.
+        current_speed, current_direction : float
+            A current (m/s, rad towards) in the water velocity.
+
+        Returns
+        -------
+        ndarray, shape (6,) for a scalar ``t``, else (n, 6)
+        """
+        position, axis, diameter, length, cd = self._member._args()
+        return _native.wave_loads_morison(
+            position, axis, diameter, length, cd, self._ca, self._order, self._segments,
+            t, eta, nu, waves, depth, excess, water_density, gravity, kinematic_viscosity,
+            current_speed, current_direction,
+        )  # fmt: skip
+
+    def added_mass(self, eta: ArrayLike, water_density: float | None = None) -> FloatArray:
+        """The added mass (kg, kg m, kg m^2), shape (6, 6), of the wetted part at ``eta``.
+
+        ``M_A = integral of rho C_A A B^T (I - e e^T) B ds``, ``B = [I, -S(r)]``.
+        """
+        position, axis, diameter, length, _ = self._member._args()
+        return _native.wave_loads_morison_added_mass(
+            position, axis, diameter, length, self._ca, self._order, self._segments, eta,
+            water_density,
+        )  # fmt: skip
+
+
+class _FroudeKrylovBody:
+    _kind = ""
+
+    def __init__(
+        self,
+        centre: ArrayLike,
+        dimensions: list[float],
+        order: int = 4,
+        segments: int = 1,
+        angles: int = 16,
+    ) -> None:
+        _native.wave_loads_body_check(self._kind, centre, dimensions, order, segments, angles)
+        self._centre = np.array(centre, dtype=np.float64)
+        self._dims = np.array(dimensions, dtype=np.float64)
+        self._q = (order, segments, angles)
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (_rebuild_body, (type(self), self._centre, self._dims, self._q))
+
+    def load(
+        self,
+        t: ArrayLike,
+        eta: ArrayLike,
+        waves: ArrayLike,
+        *,
+        depth: float = np.inf,
+        water_density: float | None = None,
+        gravity: float | None = None,
+    ) -> FloatArray:
+        """The Froude-Krylov load ``[F; M]`` (N, N m) in {b} about CO.
+
+        ``t`` (s) a scalar or shape (n,); ``eta`` shape (6,) or (n, 6); ``waves`` shape (4,) or
+        (m, 4); ``depth`` (m, ``inf`` deep). Returns shape (6,) or (n, 6).
+        """
+        return _native.wave_loads_froude_krylov(
+            self._kind, self._centre, self._dims, *self._q, t, eta, waves, depth,
+            water_density, gravity,
+        )  # fmt: skip
+
+
+def _rebuild_body(
+    cls: type[_FroudeKrylovBody],
+    centre: FloatArray,
+    dims: FloatArray,
+    q: tuple[int, int, int],
+) -> _FroudeKrylovBody:
+    obj = object.__new__(cls)
+    _FroudeKrylovBody.__init__(obj, centre, list(dims), *q)
+    return obj
+
+
+class SubmergedVolume(_FroudeKrylovBody):
+    """A submerged body: ``F = rho (1 + C_A) V du/dt(c)``, ``M = c x F``.
+
+    With ``C_A = 0`` the Froude-Krylov force, exact for a sphere (the mean of a harmonic
+    function over a ball), the long-wave limit otherwise; ``C_A > 0`` adds the long-wave
+    diffraction force (1/2 for a sphere). ``centroid`` (m, {b}), ``volume`` (m^3).
+    """
+
+    _kind = "volume"
+
+    def __init__(
+        self, centroid: ArrayLike, volume: float, added_mass_coefficient: float = 0.0
+    ) -> None:
+        super().__init__(centroid, [volume, added_mass_coefficient])
+
+
+class BoxHull(_FroudeKrylovBody):
+    """A box barge: Froude-Krylov pressure ``-integral p_d n dS`` on its sides and bottom.
+
+    The wetted box ``x_c +- L/2``, ``y_c +- B/2``, ``z_wl .. z_wl + d`` in {b} around the
+    water-line centre ``waterline_centre = [x_c, y_c, z_wl]``; ``order`` x ``segments``
+    Gauss-Legendre points per direction on each face. The mean wetted surface moves with the
+    body (no re-cutting at the instantaneous water line).
+    """
+
+    _kind = "box"
+
+    def __init__(
+        self,
+        waterline_centre: ArrayLike,
+        length: float,
+        beam: float,
+        draft: float,
+        order: int = 4,
+        segments: int = 1,
+    ) -> None:
+        super().__init__(waterline_centre, [length, beam, draft], order, segments)
+
+
+class CylinderHull(_FroudeKrylovBody):
+    """A vertical circular cylinder (column, spar): Froude-Krylov pressure on side and bottom.
+
+    Radius ``R``, draft ``d`` below ``waterline_centre`` (m, {b}); ``angles`` trapezoidal points
+    around, ``order`` x ``segments`` Gauss-Legendre points down the side and across the bottom.
+    """
+
+    _kind = "cylinder"
+
+    def __init__(
+        self,
+        waterline_centre: ArrayLike,
+        radius: float,
+        draft: float,
+        angles: int = 16,
+        order: int = 4,
+        segments: int = 1,
+    ) -> None:
+        super().__init__(waterline_centre, [radius, draft], order, segments, angles)
+
+
+# ==== end of wave loads =========================================================================

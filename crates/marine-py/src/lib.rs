@@ -27,6 +27,7 @@ mod simulation;
 mod thrusters;
 mod trim;
 mod unit_checks;
+mod wave_loads; // issue 15 item 3: Morison and Froude–Krylov wave loads
 mod waves; // issue 15 item 1: wave spectra, spreading, encounter
 
 /// The native module.
@@ -51,5 +52,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     trim::register(m)?;
     geodetic::register(m)?; // issue 14a
     waves::register(m)?; // issue 15 item 1
+    wave_loads::register(m)?; // issue 15 item 3
     Ok(())
 }

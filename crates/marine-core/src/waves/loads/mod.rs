@@ -1,5 +1,5 @@
 //! Wave loads without frequency-domain data: Morison loads on slender members and
-//! Froude–Krylov loads on simple hulls, from the particle kinematics of any [`WaveField`]
+//! Froude–Krylov loads on simple hulls, from the particle kinematics of any [`WaveField`](super::WaveField)
 //! (Faltinsen 1990, *Sea Loads on Ships and Offshore Structures*, ch. 3 and 7; DNV-RP-C205
 //! (2021) §6; Morison et al. 1950).
 //!
