@@ -44,7 +44,7 @@ fn sea() -> Vec<RegularWave> {
             let w = 0.3 + 0.02 * i as f64;
             let a = 0.6 * (w / 0.6).powi(-5) * (-1.25 * (w / 0.6).powi(-4)).exp() + 1e-3;
             let beta = 0.52 + 1.05 * ((i as f64 * 0.618_034).fract() - 0.5) * 2.0;
-            let phase = 6.283 * (i as f64 * 0.754_877).fract();
+            let phase = std::f64::consts::TAU * (i as f64 * 0.754_877).fract();
             RegularWave::new(a, w, beta, phase, f64::INFINITY, 9.81).unwrap()
         })
         .collect()
