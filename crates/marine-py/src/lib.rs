@@ -29,6 +29,7 @@ mod simulation;
 mod thrusters;
 mod trim;
 mod unit_checks;
+mod wave_loads; // issue 15 item 3: Morison and Froude–Krylov wave loads
 mod waves; // issue 15 item 1: wave spectra, spreading, encounter
 
 /// The native module.
@@ -55,5 +56,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     waves::register(m)?; // issue 15 item 1
     environmental::register(m)?; // issue 15 item 6
     sea::register(m)?; // issue 15 item 2
+    wave_loads::register(m)?; // issue 15 item 3
     Ok(())
 }

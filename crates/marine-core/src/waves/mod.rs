@@ -21,6 +21,9 @@
 //!   [`WaveFrequencyMotion`] (`response`): seeded long- and short-crested sea-state realisations
 //!   as sums of harmonics, and Fossen's linear wave-response model fitted to a spectrum with the
 //!   wave-frequency motion `η_WF` it drives.
+//! * [`loads`]: wave loads without frequency-domain data — Morison loads on slender members
+//!   ([`loads::WaveMember`], the members of the Morison damping) and Froude–Krylov loads on
+//!   submerged bodies, box barges and vertical cylinders — as the external force `w` in `{b}`.
 //! * [`encounter_frequency`], [`wave_frequencies`] (`encounter`): `ω_e = ω − ω² U cos χ / g`
 //!   and its multi-valued inverse (MSS `encounter`).
 //!
@@ -40,6 +43,7 @@
 
 mod encounter;
 pub mod field;
+pub mod loads;
 pub mod peak;
 pub mod response;
 pub mod sea;
