@@ -145,6 +145,7 @@ pub mod standard_models;
 pub mod thrusters;
 pub mod trim;
 pub mod waves;
+pub mod wind;
 
 pub use environment::{Current, Environment};
 pub use error::{Error, Result};
