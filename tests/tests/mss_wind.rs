@@ -74,7 +74,12 @@ fn isherwood72_beyond_pi_has_the_sign_of_the_wrapped_angle() {
         close(tau[1], -out[1], fmax, "Y");
         close(tau[5], -out[2], fmax, "N");
         // And it equals the load at γ − 2π, where MSS agrees with itself.
-        let same = ship.load(&rel(a[0] - 2.0 * std::f64::consts::PI, a[1]), MSS_AIR_DENSITY).unwrap();
+        let same = ship
+            .load(
+                &rel(a[0] - 2.0 * std::f64::consts::PI, a[1]),
+                MSS_AIR_DENSITY,
+            )
+            .unwrap();
         close(tau[1], same[1], fmax, "periodic");
     }
 }
@@ -128,6 +133,9 @@ fn blendermann94_negative_angles_mirror() {
         assert_eq!(co.cn, -plus.cn);
         let mss_mirror = (a[5] / a[6] - 0.18 * (-a[0] - std::f64::consts::FRAC_PI_2)) * out[4];
         close(co.cn, mss_mirror, 1.0, "CN");
-        assert!((co.cn - out[6]).abs() > 1e-3, "differs from MSS by 0.18·2|γ|·C_Y");
+        assert!(
+            (co.cn - out[6]).abs() > 1e-3,
+            "differs from MSS by 0.18·2|γ|·C_Y"
+        );
     }
 }

@@ -28,6 +28,7 @@ mod thrusters;
 mod trim;
 mod unit_checks;
 mod waves; // issue 15 item 1: wave spectra, spreading, encounter
+mod wind; // issue 15 item 4: wind
 
 /// The native module.
 #[pymodule]
@@ -51,5 +52,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     trim::register(m)?;
     geodetic::register(m)?; // issue 14a
     waves::register(m)?; // issue 15 item 1
+    wind::register(m)?; // issue 15 item 4
     Ok(())
 }

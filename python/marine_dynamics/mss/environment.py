@@ -205,3 +205,83 @@ def encounter(chi: float, U: float, Omega: ArrayLike) -> Any:
 
 
 _wrap_call_forms(globals(), __all__)
+
+
+# --- issue 15 item 4: wind loads (over marine_dynamics.wind) -------------------------------
+# Differences from MSS (each in the CHANGELOG):
+# * isherwood72: for gamma_r in (pi, 2 pi) MSS gives tau_Y, tau_N the sign of the raw angle (a
+#   wind from starboard gets the loads of a wind from port); here the sign of the angle wrapped
+#   to (-pi, pi]. CX, CY, CN are returned as MSS does (CY, CN the one-sided table values).
+# * blendermann94: C_N is odd in gamma_r (MSS's is not for gamma_r < 0).
+# * Both take an optional rho_a (default MSS's hard-coded 1.224 kg/m^3).
+
+
+def _mss_out(tau: FloatArray, cols: list[FloatArray], scalar: bool) -> tuple[Any, ...]:
+    if scalar:
+        return (tau[0], *(float(c[0]) for c in cols))
+    return (tau.T, *cols)
+
+
+def isherwood72(
+    gamma_r: ArrayLike,
+    V_r: float,
+    Loa: float,
+    B: float,
+    ALw: float,
+    AFw: float,
+    A_SS: float,
+    S: float,
+    C: float,
+    M: float,
+    rho_a: float = 1.224,
+) -> tuple[Any, ...]:
+    """``[tau_w, CX, CY, CN] = isherwood72(gamma_r, V_r, Loa, B, ALw, AFw, A_SS, S, C, M)``.
+
+    Isherwood's (1972) wind load ``tau_w = [X, Y, N]`` (N, N m) for a merchant ship; shape
+    ``(3,)`` for a scalar ``gamma_r`` (rad), ``(3, n)`` for ``n`` angles. ``V_r`` (m/s) relative
+    wind speed. ``CY, CN`` are the one-sided (unsigned) values as in MSS; ``rho_a`` defaults to
+    MSS's 1.224 kg/m^3.
+    """
+    from .. import wind as _wind
+
+    g = _real_array("gamma_r", gamma_r)
+    scalar = g.ndim == 0
+    g = g.reshape(-1)
+    c = _wind.isherwood_coefficients(g, Loa, B, ALw, AFw, A_SS, S, C, M)
+    t = _wind.load(c, V_r, AFw, ALw, Loa, 0.0, rho_a)[:, [0, 1, 5]]
+    wrapped = -(np.remainder(-g + np.pi, 2 * np.pi) - np.pi)  # (-pi, pi]
+    sign = np.where(wrapped < 0, -1.0, 1.0)
+    return _mss_out(t, [c[:, 0], sign * c[:, 1], sign * c[:, 3]], scalar)
+
+
+def blendermann94(
+    gamma_r: ArrayLike,
+    V_r: float,
+    AFw: float,
+    ALw: float,
+    sH: float,
+    sL: float,
+    Loa: float,
+    vessel_no: int,
+    rho_a: float = 1.224,
+) -> tuple[Any, ...]:
+    """``[tau_w, CX, CY, CK, CN] = blendermann94(gamma_r, V_r, AFw, ALw, sH, sL, Loa, vessel_no)``.
+
+    Blendermann's (1994) wind load ``tau_w = [X, Y, N]`` (as MSS, no roll moment; use
+    :func:`marine_dynamics.wind.blendermann_load` for ``K``). ``sH`` is the *height* of the
+    lateral-area centroid above the waterline and ``sL`` its longitudinal position from the main
+    section (MSS's help text swaps the two descriptions; its formulas use them as here).
+    ``vessel_no`` 1-17 (MSS's list). ``C_N`` is odd in ``gamma_r``.
+    """
+    from .. import wind as _wind
+
+    g = _real_array("gamma_r", gamma_r)
+    scalar = g.ndim == 0
+    g = g.reshape(-1)
+    c = _wind.blendermann_coefficients(g, int(vessel_no), AFw, ALw, sH, sL, Loa)
+    t = _wind.load(c, V_r, AFw, ALw, Loa, 0.0, rho_a)[:, [0, 1, 5]]
+    return _mss_out(t, [c[:, 0], c[:, 1], c[:, 2], c[:, 3]], scalar)
+
+
+__all__ += ["blendermann94", "isherwood72"]
+_wrap_call_forms(globals(), ["blendermann94", "isherwood72"])

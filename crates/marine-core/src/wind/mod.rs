@@ -53,7 +53,7 @@ pub mod profile;
 mod relative;
 mod table;
 
-pub use blendermann::{Blendermann, BlendermannParameters, ShipType};
+pub use blendermann::{BLENDERMANN_TABLE, Blendermann, BlendermannParameters, ShipType};
 pub use coefficients::{WindAreas, WindCoefficientModel, WindCoefficients, wind_load};
 pub use isherwood::{ISHERWOOD_A, ISHERWOOD_ANGLES_DEG, ISHERWOOD_B, ISHERWOOD_C, Isherwood};
 pub use relative::{RelativeWind, direction_towards, relative_wind};
