@@ -87,21 +87,24 @@ def _arr(name: str, x: ArrayLike) -> FloatArray:
 
 
 def _rows(shape: tuple[int, ...], flat: Any, m: int) -> FloatArray:
-    return np.asarray(flat, dtype=np.float64).reshape(shape + (m,))
+    return np.asarray(flat, dtype=np.float64).reshape((*shape, m))
 
 
 def relative_wind(
     u: ArrayLike, v: ArrayLike, psi: ArrayLike, wind_speed: float, wind_direction: float
 ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
-    """Relative wind ``(V_rw, gamma_rw, u_rw, v_rw)`` (Fossen 2021, eqs. 10.10-10.12).
+    """Relative wind ``(v_rw, gamma_rw, u_rw, v_rw)`` (Fossen 2021, eqs. 10.10-10.12).
 
     ``u_rw = u - V_w cos(beta_w - psi)``, ``v_rw = v - V_w sin(beta_w - psi)``,
-    ``V_rw = sqrt(u_rw^2 + v_rw^2)``, ``gamma_rw = -atan2(v_rw, u_rw)``. ``u, v, psi`` broadcast
+    ``v_rw = sqrt(u_rw^2 + v_rw^2)``, ``gamma_rw = -atan2(v_rw, u_rw)``. ``u, v, psi`` broadcast
     together; ``wind_direction`` is where the wind blows towards (rad from North).
     """
     ub, vb, pb = np.broadcast_arrays(_arr("u", u), _arr("v", v), _arr("psi", psi))
-    r = _rows(ub.shape, _native.wind_relative(ub.ravel(), vb.ravel(), pb.ravel(), wind_speed,
-                                              wind_direction), 4)
+    r = _rows(
+        ub.shape,
+        _native.wind_relative(ub.ravel(), vb.ravel(), pb.ravel(), wind_speed, wind_direction),
+        4,
+    )
     return r[..., 0], r[..., 1], r[..., 2], r[..., 3]
 
 
@@ -114,23 +117,26 @@ def direction_towards(direction_from: ArrayLike) -> FloatArray:
 
 def isherwood_coefficients(
     gamma_rw: ArrayLike,
-    Loa: float,
-    B: float,
-    ALw: float,
-    AFw: float,
-    A_SS: float,
-    S: float,
-    C: float,
-    M: float,
+    loa: float,
+    beam: float,
+    a_lw: float,
+    a_fw: float,
+    a_ss: float,
+    perimeter: float,
+    centroid: float,
+    masts: float,
 ) -> FloatArray:
     """Isherwood's (1972) ``[C_X, C_Y, C_K = 0, C_N]`` for a merchant ship (MSS parameter order).
 
-    ``Loa`` length overall, ``B`` beam, ``ALw``/``AFw`` lateral/frontal projected areas,
-    ``A_SS`` superstructure lateral area, ``S`` lateral perimeter, ``C`` centroid distance from
-    the bow, ``M`` mast groups. Signed for ``gamma_rw < 0`` (``C_Y, C_N`` odd).
+    ``loa`` length overall, ``beam``, ``a_lw``/``a_fw`` lateral/frontal projected areas,
+    ``a_ss`` superstructure lateral area, ``perimeter`` of the lateral projection, ``centroid``
+    distance of the lateral-area centroid from
+    the bow, ``masts`` mast groups (MSS order). Signed for ``gamma_rw < 0`` (``C_Y, C_N`` odd).
     """
     g = _arr("gamma_rw", gamma_rw)
-    flat = _native.wind_isherwood_coefficients(g.ravel(), [Loa, B, ALw, AFw, A_SS, S, C, M])
+    flat = _native.wind_isherwood_coefficients(
+        g.ravel(), [loa, beam, a_lw, a_fw, a_ss, perimeter, centroid, masts]
+    )
     return _rows(g.shape, flat, 4)
 
 
@@ -145,76 +151,76 @@ def blendermann_parameters(ship_type: str | int) -> dict[str, float]:
 def blendermann_coefficients(
     gamma_rw: ArrayLike,
     ship_type: str | int,
-    AFw: float,
-    ALw: float,
-    s_H: float,
-    s_L: float,
-    Loa: float,
+    a_fw: float,
+    a_lw: float,
+    s_h: float,
+    s_l: float,
+    loa: float,
 ) -> FloatArray:
     """Blendermann's (1994) ``[C_X, C_Y, C_K, C_N]``.
 
-    ``s_H`` is the height of the lateral-area centroid above the waterline, ``s_L`` its
+    ``s_h`` is the height of the lateral-area centroid above the waterline, ``s_l`` its
     longitudinal position from the main section (positive forward); ``C_K`` is normalised by
-    ``A_Lw H_M``, ``H_M = ALw/Loa``. ``C_N(-gamma) = -C_N(gamma)`` (MSS's is not odd).
+    ``A_Lw H_M``, ``H_M = a_lw/loa``. ``C_N(-gamma) = -C_N(gamma)`` (MSS's is not odd).
     """
     g = _arr("gamma_rw", gamma_rw)
-    flat = _native.wind_blendermann_coefficients(g.ravel(), ship_type, [AFw, ALw, s_H, s_L, Loa])
+    flat = _native.wind_blendermann_coefficients(g.ravel(), ship_type, [a_fw, a_lw, s_h, s_l, loa])
     return _rows(g.shape, flat, 4)
 
 
 def load(
     coefficients: ArrayLike,
-    V_rw: ArrayLike,
-    AFw: float,
-    ALw: float,
-    Loa: float,
-    H: float = 0.0,
+    v_rw: ArrayLike,
+    a_fw: float,
+    a_lw: float,
+    loa: float,
+    h: float = 0.0,
     rho_a: float = AIR_DENSITY,
 ) -> FloatArray:
-    """``tau = 1/2 rho_a V_rw^2 [C_X AFw, C_Y ALw, 0, C_K ALw H, 0, C_N ALw Loa]``.
+    """``tau = 1/2 rho_a v_rw^2 [C_X a_fw, C_Y a_lw, 0, C_K a_lw h, 0, C_N a_lw loa]``.
 
-    ``coefficients`` has shape ``(..., 4)``; ``V_rw`` broadcasts against ``(...)``.
+    ``coefficients`` has shape ``(..., 4)``; ``v_rw`` broadcasts against ``(...)``.
     """
     c = _arr("coefficients", coefficients)
     if c.ndim < 1 or c.shape[-1] != 4:
         raise MarineError(f"coefficients must have shape (..., 4), got {c.shape}")
-    v = np.broadcast_to(_arr("V_rw", V_rw), c.shape[:-1])
-    flat = _native.wind_load(c.reshape(-1, 4), v.ravel(), [AFw, ALw, Loa, H], rho_a)
+    v = np.broadcast_to(_arr("v_rw", v_rw), c.shape[:-1])
+    flat = _native.wind_load(c.reshape(-1, 4), v.ravel(), [a_fw, a_lw, loa, h], rho_a)
     return _rows(c.shape[:-1], flat, 6)
 
 
 def isherwood_load(
     gamma_rw: ArrayLike,
-    V_rw: ArrayLike,
-    Loa: float,
-    B: float,
-    ALw: float,
-    AFw: float,
-    A_SS: float,
-    S: float,
-    C: float,
-    M: float,
+    v_rw: ArrayLike,
+    loa: float,
+    beam: float,
+    a_lw: float,
+    a_fw: float,
+    a_ss: float,
+    perimeter: float,
+    centroid: float,
+    masts: float,
     rho_a: float = AIR_DENSITY,
 ) -> FloatArray:
     """Isherwood's wind load ``[X, Y, 0, 0, 0, N]`` per angle (shape ``gamma_rw.shape + (6,)``)."""
-    c = isherwood_coefficients(gamma_rw, Loa, B, ALw, AFw, A_SS, S, C, M)
-    return load(c, V_rw, AFw, ALw, Loa, 0.0, rho_a)
+    c = isherwood_coefficients(gamma_rw, loa, beam, a_lw, a_fw, a_ss, perimeter, centroid, masts)
+    return load(c, v_rw, a_fw, a_lw, loa, 0.0, rho_a)
 
 
 def blendermann_load(
     gamma_rw: ArrayLike,
-    V_rw: ArrayLike,
+    v_rw: ArrayLike,
     ship_type: str | int,
-    AFw: float,
-    ALw: float,
-    s_H: float,
-    s_L: float,
-    Loa: float,
+    a_fw: float,
+    a_lw: float,
+    s_h: float,
+    s_l: float,
+    loa: float,
     rho_a: float = AIR_DENSITY,
 ) -> FloatArray:
-    """Blendermann's wind load ``[X, Y, 0, K, 0, N]`` per angle, ``K = kappa s_H Y``."""
-    c = blendermann_coefficients(gamma_rw, ship_type, AFw, ALw, s_H, s_L, Loa)
-    return load(c, V_rw, AFw, ALw, Loa, ALw / Loa, rho_a)
+    """Blendermann's wind load ``[X, Y, 0, K, 0, N]`` per angle, ``K = kappa s_h Y``."""
+    c = blendermann_coefficients(gamma_rw, ship_type, a_fw, a_lw, s_h, s_l, loa)
+    return load(c, v_rw, a_fw, a_lw, loa, a_lw / loa, rho_a)
 
 
 class CoefficientTable:
@@ -249,22 +255,24 @@ class CoefficientTable:
     def coefficients(self, gamma_rw: ArrayLike) -> FloatArray:
         """``[C_X, C_Y, C_K, C_N]`` at ``gamma_rw`` (shape ``gamma_rw.shape + (4,)``)."""
         g = _arr("gamma_rw", gamma_rw)
-        flat = _native.wind_table_coefficients(self.angles, *self.columns, self.mirrored,
-                                               g.ravel())
+        cx, cy, ck, cn = self.columns
+        flat = _native.wind_table_coefficients(
+            self.angles, cx, cy, ck, cn, self.mirrored, g.ravel()
+        )
         return _rows(g.shape, flat, 4)
 
     def load(
         self,
         gamma_rw: ArrayLike,
-        V_rw: ArrayLike,
-        AFw: float,
-        ALw: float,
-        Loa: float,
-        H: float = 0.0,
+        v_rw: ArrayLike,
+        a_fw: float,
+        a_lw: float,
+        loa: float,
+        h: float = 0.0,
         rho_a: float = AIR_DENSITY,
     ) -> FloatArray:
         """The wind load per angle (see :func:`load`)."""
-        return load(self.coefficients(gamma_rw), V_rw, AFw, ALw, Loa, H, rho_a)
+        return load(self.coefficients(gamma_rw), v_rw, a_fw, a_lw, loa, h, rho_a)
 
 
 def _profile(kind: str, a: float, b: float, c: float, z: ArrayLike) -> FloatArray:
@@ -272,61 +280,63 @@ def _profile(kind: str, a: float, b: float, c: float, z: ArrayLike) -> FloatArra
     return np.asarray(_native.wind_profile(kind, a, b, c, zz.ravel())).reshape(zz.shape)
 
 
-def power_law_profile(U_ref: float, z: ArrayLike, alpha: float = 0.12,
-                      z_ref: float = 10.0) -> FloatArray:
-    """``U(z) = U_ref (z/z_ref)^alpha`` (DNV-RP-C205 2.3.2)."""
-    return _profile("power", U_ref, z_ref, alpha, z)
+def power_law_profile(
+    u_ref: float, z: ArrayLike, alpha: float = 0.12, z_ref: float = 10.0
+) -> FloatArray:
+    """``U(z) = u_ref (z/z_ref)^alpha`` (DNV-RP-C205 2.3.2)."""
+    return _profile("power", u_ref, z_ref, alpha, z)
 
 
-def logarithmic_profile(U_ref: float, z: ArrayLike, z0: float,
-                        z_ref: float = 10.0) -> FloatArray:
-    """``U(z) = U_ref ln(z/z0) / ln(z_ref/z0)``, roughness length ``z0`` (DNV-RP-C205 2.3.2)."""
-    return _profile("log", U_ref, z_ref, z0, z)
+def logarithmic_profile(u_ref: float, z: ArrayLike, z0: float, z_ref: float = 10.0) -> FloatArray:
+    """``U(z) = u_ref ln(z/z0) / ln(z_ref/z0)``, roughness length ``z0`` (DNV-RP-C205 2.3.2)."""
+    return _profile("log", u_ref, z_ref, z0, z)
 
 
-def froya_profile(U0: float, z: ArrayLike, averaging_time: float = 3600.0) -> FloatArray:
-    """The Frøya (NPD / ISO 19901-1) profile ``U(z, t)`` for the 1-h mean ``U0`` at 10 m."""
-    return _profile("froya", U0, 0.0, averaging_time, z)
+def froya_profile(u0: float, z: ArrayLike, averaging_time: float = 3600.0) -> FloatArray:
+    """The Frøya (NPD / ISO 19901-1) profile ``U(z, t)`` for the 1-h mean ``u0`` at 10 m."""
+    return _profile("froya", u0, 0.0, averaging_time, z)
 
 
-def froya_turbulence_intensity(U0: float, z: ArrayLike) -> FloatArray:
-    """``I_u(z) = 0.06 (1 + 0.043 U0) (z/10)^-0.22``."""
-    return _profile("froya_intensity", U0, 0.0, 0.0, z)
+def froya_turbulence_intensity(u0: float, z: ArrayLike) -> FloatArray:
+    """``I_u(z) = 0.06 (1 + 0.043 u0) (z/10)^-0.22``."""
+    return _profile("froya_intensity", u0, 0.0, 0.0, z)
 
 
-def _spec(spectrum: str, U10: float, kappa: float | None, z: float | None) -> tuple[float, float]:
+def _spec(spectrum: str, u10: float, kappa: float | None, z: float | None) -> tuple[float, float]:
     if spectrum == "harris":
         if kappa is None:
             raise MarineError("kappa (surface drag coefficient) is required for 'harris'")
-        return U10, kappa
+        return u10, kappa
     if spectrum == "froya":
-        return U10, 10.0 if z is None else z
+        return u10, 10.0 if z is None else z
     raise MarineError(f"spectrum must be 'harris' or 'froya', got {spectrum!r}")
 
 
-def gust_spectrum(f: ArrayLike, spectrum: str, U10: float, kappa: float | None = None,
-                  z: float | None = None) -> FloatArray:
+def gust_spectrum(
+    f: ArrayLike, spectrum: str, u10: float, kappa: float | None = None, z: float | None = None
+) -> FloatArray:
     """A gust spectrum ``S(f)`` (m^2/s) at the frequencies ``f`` (Hz).
 
-    ``"harris"``: ``f S / (kappa U10^2) = 4 x / (2 + x^2)^(5/6)``, ``x = 1800 f / U10``;
-    ``"froya"``: NPD / ISO 19901-1 at the height ``z`` (default 10 m), ``U10`` the 1-h mean.
+    ``"harris"``: ``f S / (kappa u10^2) = 4 x / (2 + x^2)^(5/6)``, ``x = 1800 f / u10``;
+    ``"froya"``: NPD / ISO 19901-1 at the height ``z`` (default 10 m), ``u10`` the 1-h mean.
     """
-    a, b = _spec(spectrum, U10, kappa, z)
+    a, b = _spec(spectrum, u10, kappa, z)
     ff = _arr("f", f)
     return np.asarray(_native.gust_spectrum_density(spectrum, a, b, ff.ravel())).reshape(ff.shape)
 
 
-def gust_variance(spectrum: str, U10: float, kappa: float | None = None,
-                  z: float | None = None) -> float:
+def gust_variance(
+    spectrum: str, u10: float, kappa: float | None = None, z: float | None = None
+) -> float:
     """The closed-form variance ``integral S df`` (m^2/s^2) of a gust spectrum."""
-    a, b = _spec(spectrum, U10, kappa, z)
+    a, b = _spec(spectrum, u10, kappa, z)
     return float(_native.gust_spectrum_variance(spectrum, a, b))
 
 
 def gust_realisation(
     t: ArrayLike,
     spectrum: str,
-    U10: float,
+    u10: float,
     kappa: float | None = None,
     z: float | None = None,
     f_min: float = 1e-4,
@@ -340,8 +350,9 @@ def gust_realisation(
     ``a_i = sqrt(2 S(f_i) df)``, random phases; the same seed gives the same record (the
     Rust ``Rng``).
     """
-    a, b = _spec(spectrum, U10, kappa, z)
+    a, b = _spec(spectrum, u10, kappa, z)
     tt = _arr("t", t)
-    u, _, _, _ = _native.gust_realisation(spectrum, a, b, f_min, f_max, int(n), int(seed),
-                                          tt.ravel())
+    u, _, _, _ = _native.gust_realisation(
+        spectrum, a, b, f_min, f_max, int(n), int(seed), tt.ravel()
+    )
     return np.asarray(u).reshape(tt.shape)

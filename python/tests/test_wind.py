@@ -38,7 +38,7 @@ def test_isherwood72_matches_mss_cases() -> None:
 def test_isherwood72_vectorised_and_beyond_pi() -> None:
     cases = MSS["cases"]["isherwood72"][:30]
     g = np.array([c["args"][0] for c in cases])
-    tau, cx, cy, cn = mss_env.isherwood72(g, *cases[0]["args"][1:])
+    tau, cx, _cy, _cn = mss_env.isherwood72(g, *cases[0]["args"][1:])
     assert tau.shape == (3, 30) and cx.shape == (30,)
     close(tau.T, [c["out"][:3] for c in cases], atol=1e-8)
     for c in MSS["edge_cases"]["isherwood72"]:
@@ -84,8 +84,11 @@ def test_relative_wind_and_directions() -> None:
     close(vr, [5.0, math.sqrt(50)])
     close(vr * np.cos(gr), ur)
     close(-vr * np.sin(gr), vv, atol=1e-12)
-    close(wind.direction_towards([0.0, math.pi / 2, math.pi]), [math.pi, -math.pi / 2, 0.0],
-          atol=1e-15)
+    close(
+        wind.direction_towards([0.0, math.pi / 2, math.pi]),
+        [math.pi, -math.pi / 2, 0.0],
+        atol=1e-15,
+    )
     with pytest.raises(MarineError, match="wind_speed"):
         wind.relative_wind(0.0, 0.0, 0.0, -1.0, 0.0)
 
@@ -163,12 +166,19 @@ def test_gust_spectra_and_realisation() -> None:
 
         num = sum(quad(s, a, b, limit=200)[0] for a, b in ((0, 1e-3), (1e-3, 1), (1, np.inf)))
         close(num, v, rtol=1e-6)
-    t = np.arange(0.0, 4000.0, 0.5)
+    t = np.arange(0.0, 40000.0, 1.0)
     u = wind.gust_realisation(t, "froya", 15.0, z=20.0, n=400, seed=3)
     assert np.array_equal(u, wind.gust_realisation(t, "froya", 15.0, z=20.0, n=400, seed=3))
     assert not np.array_equal(u, wind.gust_realisation(t, "froya", 15.0, z=20.0, n=400, seed=4))
-    band = wind.gust_variance("froya", 15.0, z=20.0)
-    assert 0.75 * band < np.var(u) < 1.1 * band
+    # The band [1e-4, 2] Hz holds ~97 % of the variance (Simpson amplitudes per bin, so it does
+    # not depend on where the random frequencies fall); a 40 000 s record's sample variance
+    # scatters by well under 1 % around that.
+    total = wind.gust_variance("froya", 15.0, z=20.0)
+    ratios = [
+        np.var(wind.gust_realisation(t, "froya", 15.0, z=20.0, n=400, seed=s)) / total
+        for s in range(6)
+    ]
+    assert all(0.93 < r < 1.01 for r in ratios), ratios
     with pytest.raises(MarineError, match="kappa"):
         wind.gust_spectrum([0.1], "harris", 10.0)
     with pytest.raises(MarineError):

@@ -30,8 +30,11 @@
 //! A **realisation** ([`harmonics`], [`gust_speed`], [`GustRealisation`]) is the sum of `N`
 //! harmonics `u_g(t) = Σ aᵢ cos(ωᵢ t + φᵢ)` over `[f_min, f_max]` cut into `N` equal bins of
 //! width `Δf`: `fᵢ` uniform in bin `i` (so the record does not repeat with period `1/Δf`),
-//! `aᵢ = √(2 S(fᵢ) Δf)`, `φᵢ` uniform in `[0, 2π)`, all drawn from one seeded
-//! [`Rng`](crate::random::Rng). Its variance is `Σ aᵢ²/2`, a Riemann sum of `∫ S df` over the
+//! `aᵢ = √(2 Sᵢ Δf)` with `Sᵢ Δf` the bin's share of the variance by Simpson's rule,
+//! `Sᵢ = (S(f_lo) + 4 S(f_mid) + S(f_hi))/6` (not `S(fᵢ)`: the spectra are steep at low
+//! frequencies, and the point value at a random `fᵢ` would make the record's variance depend on
+//! where `fᵢ` falls), `φᵢ` uniform in `[0, 2π)`, all drawn from one seeded
+//! [`Rng`](crate::random::Rng). Its variance is `Σ aᵢ²/2`, Simpson's rule for `∫ S df` over the
 //! band.
 
 use crate::error::{Error, Result, positive};
@@ -186,7 +189,7 @@ fn froya_integral() -> f64 {
 /// phase (rad).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Harmonic<T: Real = f64> {
-    /// Amplitude `a = √(2 S(f) Δf)` (m/s).
+    /// Amplitude `a = √(2 Sᵢ Δf)` (m/s), `Sᵢ` the bin's mean density (module docs).
     pub amplitude: T,
     /// Frequency `ω = 2π f` (rad/s).
     pub omega: T,
@@ -229,11 +232,17 @@ pub fn harmonics<T: Real>(
     }
     let df = (f_max - f_min) / cst::<T>(out.len() as f64);
     let two_pi = cst::<T>(2.0) * T::pi();
+    let sixth = cst::<T>(1.0 / 6.0);
     for (i, h) in out.iter_mut().enumerate() {
-        let f = f_min + (cst::<T>(i as f64) + rng.uniform::<T>()) * df;
+        let lo = f_min + cst::<T>(i as f64) * df;
+        let f = lo + rng.uniform::<T>() * df;
         let phase = two_pi * rng.uniform::<T>();
+        let s_bin = (spectrum.density_unchecked(lo)
+            + cst::<T>(4.0) * spectrum.density_unchecked(lo + cst::<T>(0.5) * df)
+            + spectrum.density_unchecked(lo + df))
+            * sixth;
         *h = Harmonic {
-            amplitude: (cst::<T>(2.0) * spectrum.density_unchecked(f) * df).sqrt(),
+            amplitude: (cst::<T>(2.0) * s_bin * df).sqrt(),
             omega: two_pi * f,
             phase,
         };

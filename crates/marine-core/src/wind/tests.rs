@@ -477,14 +477,19 @@ fn gust_realisation_has_the_spectrum_variance() {
     let (f0, f1) = (1e-4, 2.0);
 
     let g: GustRealisation<f64, 1000> = GustRealisation::new(&s, f0, f1, &mut Rng::new(9)).unwrap();
-    // Σ a²/2 is a Riemann sum of ∫_{f0}^{f1} S df.
+    // Σ a²/2 is Simpson's rule for ∫_{f0}^{f1} S df on the bins (0.5 % here), whatever the seed.
     let n = 400_000;
     let h = (f1 - f0) / n as f64;
     let band: f64 = (0..n)
         .map(|i| s.density(f0 + (i as f64 + 0.5) * h).unwrap())
         .sum::<f64>()
         * h;
-    assert_relative_eq!(g.variance(), band, max_relative = 0.02);
+    assert_relative_eq!(g.variance(), band, max_relative = 5e-3);
+    for seed in [1, 2, 3] {
+        let o: GustRealisation<f64, 1000> =
+            GustRealisation::new(&s, f0, f1, &mut Rng::new(seed)).unwrap();
+        assert_relative_eq!(o.variance(), g.variance(), max_relative = 1e-12);
+    }
     // The band holds 92 % of the variance: ≈ S(0)·10⁻⁴ = 0.13 m²/s² lies below 10⁻⁴ Hz and
     // the f^(−5/3) tail above 2 Hz holds ≈ 1.5 f S(f) = 0.4 m²/s².
     let below = 1e-4 * s.density(0.0).unwrap();
