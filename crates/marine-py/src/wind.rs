@@ -181,7 +181,7 @@ fn wind_load<'py>(
     let a =
         WindAreas::new(areas[0], areas[1], areas[2], areas[3]).map_err(|e| named("areas", e))?;
     let rho = air_density.get("rho_a")?;
-    if !(rho > 0.0) {
+    if rho <= 0.0 {
         return Err(marine_err(format!("rho_a must be > 0 kg/m^3, got {rho}")));
     }
     let mut out = Vec::with_capacity(6 * v.len());

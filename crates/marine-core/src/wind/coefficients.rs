@@ -135,7 +135,7 @@ pub trait WindCoefficientModel<T: Real> {
     /// negative speed.
     fn load(&self, relative: &RelativeWind<T>, air_density: T) -> Result<Vector6<T>> {
         let rho = positive("air_density", air_density)?;
-        if !(relative.speed >= T::zero()) || !relative.speed.is_finite() {
+        if !relative.speed.is_finite() || relative.speed < T::zero() {
             return Err(Error::OutOfRange {
                 name: "relative.speed",
                 value: to_f64(relative.speed),

@@ -34,7 +34,7 @@
 //! `Sᵢ = (S(f_lo) + 4 S(f_mid) + S(f_hi))/6` (not `S(fᵢ)`: the spectra are steep at low
 //! frequencies, and the point value at a random `fᵢ` would make the record's variance depend on
 //! where `fᵢ` falls), `φᵢ` uniform in `[0, 2π)`, all drawn from one seeded
-//! [`Rng`](crate::random::Rng). Its variance is `Σ aᵢ²/2`, Simpson's rule for `∫ S df` over the
+//! [`Rng`]. Its variance is `Σ aᵢ²/2`, Simpson's rule for `∫ S df` over the
 //! band.
 
 use crate::error::{Error, Result, positive};
@@ -223,7 +223,7 @@ pub fn harmonics<T: Real>(
             return Err(Error::NonFinite { name });
         }
     }
-    if f_min < T::zero() || !(f_max > f_min) {
+    if f_min < T::zero() || f_max <= f_min {
         return Err(Error::OutOfRange {
             name: "f_max",
             value: to_f64(f_max),

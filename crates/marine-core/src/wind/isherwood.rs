@@ -42,6 +42,7 @@ pub const ISHERWOOD_ANGLES_DEG: [f64; 19] = [
 
 /// Isherwood (1972), the table of `C_X`: the surge coefficients `A₀ … A₆` per angle of
 /// [`ISHERWOOD_ANGLES_DEG`].
+#[allow(clippy::approx_constant)] // 3.14 is Isherwood's A₁ at 150°, not π
 pub const ISHERWOOD_A: [[f64; 7]; 19] = [
     [2.152, -5.00, 0.243, -0.164, 0.0, 0.0, 0.0],
     [1.714, -3.33, 0.145, -0.121, 0.0, 0.0, 0.0],

@@ -45,13 +45,13 @@
 //! lateral-area centroid, in `C_K`, and `sL` as its *longitudinal* position, in `C_N`), and its
 //! `C_N` is not odd in `γ_r` for negative angles; here `C_N(−γ) = −C_N(γ)`.
 
-mod blendermann;
-mod coefficients;
+pub mod blendermann;
+pub mod coefficients;
 pub mod gust;
-mod isherwood;
+pub mod isherwood;
 pub mod profile;
-mod relative;
-mod table;
+pub mod relative;
+pub mod table;
 
 pub use blendermann::{BLENDERMANN_TABLE, Blendermann, BlendermannParameters, ShipType};
 pub use coefficients::{WindAreas, WindCoefficientModel, WindCoefficients, wind_load};

@@ -91,7 +91,7 @@ impl<'a, T: Real> CoefficientTable<'a, T> {
             return Err(Error::NonFinite { name: "angles" });
         }
         for w in angles.windows(2) {
-            if !(w[1] > w[0]) {
+            if w[1] <= w[0] {
                 return Err(Error::OutOfRange {
                     name: "angles",
                     value: to_f64(w[1]),
