@@ -97,7 +97,7 @@ impl<T: Real> GustSpectrum<T> {
     /// # Example
     /// ```
     /// use marine_core::wind::gust::GustSpectrum;
-    /// let s = GustSpectrum::froya(20.0, 10.0).unwrap();
+    /// let s = GustSpectrum::<f64>::froya(20.0, 10.0).unwrap();
     /// // At f = 0 the Frøya spectrum is 320 (U₀/10)² (z/10)^0.45 m²/s.
     /// assert!((s.density(0.0).unwrap() - 1280.0).abs() < 1e-9);
     /// ```
