@@ -122,11 +122,7 @@ pub fn wave_number<T: Real>(omega: T, depth: T, g: T) -> Result<T> {
     }
     // f is increasing and concave in k, so Newton from above the root decreases monotonically.
     let k_shallow = omega / (g * depth).sqrt();
-    let mut k = if k_deep > k_shallow {
-        k_deep
-    } else {
-        k_shallow
-    };
+    let mut k = if k_deep > k_shallow { k_deep } else { k_shallow };
     let tol: T = cst(4.0 * f64::EPSILON);
     for _ in 0..MAX_DISPERSION_ITERATIONS {
         let th = (k * depth).tanh();
@@ -356,11 +352,7 @@ mod tests {
             // Deep water: decay as e^{−kz}.
             if !h.is_finite() {
                 let s = wave.kinematics(t, &Vector3::new(x, y, 0.0)).velocity.norm();
-                assert_relative_eq!(
-                    kin.velocity.norm(),
-                    s * (-k * z).exp(),
-                    max_relative = 1e-12
-                );
+                assert_relative_eq!(kin.velocity.norm(), s * (-k * z).exp(), max_relative = 1e-12);
             }
         }
     }
@@ -381,7 +373,9 @@ mod tests {
         let (t, x, y, z) = (0.7, 3.0, 4.0, 5.0);
         let e = 1e-5;
         let v = |x: f64, y: f64, z: f64| wave.kinematics(t, &Vector3::new(x, y, z)).velocity;
-        let div = (v(x + e, y, z).x - v(x - e, y, z).x + v(x, y + e, z).y - v(x, y - e, z).y
+        let div = (v(x + e, y, z).x - v(x - e, y, z).x
+            + v(x, y + e, z).y
+            - v(x, y - e, z).y
             + v(x, y, z + e).z
             - v(x, y, z - e).z)
             / (2.0 * e);
