@@ -116,8 +116,10 @@ from __future__ import annotations
 
 from .auv import DSRV, npsauv, remus100
 from .environment import (
+    blendermann94,  # issue 15 item 4
     encounter,
     hs2vw,
+    isherwood72,  # issue 15 item 4
     torsetSpectrum,
     vw2hs,
     waveDirectionalSpectrum,
@@ -195,6 +197,7 @@ __all__ = [
     "Tzyx",
     "addedMassSurge",
     "allocPseudoinverse",
+    "blendermann94",  # issue 15 item 4
     "clarke83",
     "coeffLiftDrag",
     "container",
@@ -213,6 +216,7 @@ __all__ = [
     "gvect",
     "hs2vw",
     "imlay61",
+    "isherwood72",  # issue 15 item 4
     "llh2ecef",
     "llh2flat",
     "m2c",
