@@ -31,6 +31,7 @@ mod trim;
 mod unit_checks;
 mod wave_loads; // issue 15 item 3: Morison and Froude–Krylov wave loads
 mod waves; // issue 15 item 1: wave spectra, spreading, encounter
+mod wind; // issue 15 item 4: wind
 
 /// The native module.
 #[pymodule]
@@ -57,5 +58,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     environmental::register(m)?; // issue 15 item 6
     sea::register(m)?; // issue 15 item 2
     wave_loads::register(m)?; // issue 15 item 3
+    wind::register(m)?; // issue 15 item 4
     Ok(())
 }
