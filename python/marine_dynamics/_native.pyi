@@ -1461,6 +1461,8 @@ def wave_frequency_motion(
     n: int,
     seed: int = ...,
     stationary: bool = ...,
+) -> _F: ...
+
 # --- issue 15 item 3: wave loads, Morison and Froude-Krylov (crates/marine-py/src/wave_loads.rs)
 def wave_loads_morison(
     position: ArrayLike,

@@ -177,43 +177,6 @@ class Sea:
 
     Same seed, same sea, bit for bit; bad input raises :class:`~marine_dynamics.MarineError`
     naming the argument.
-# ==== Wave loads (issue 15 item 3): Morison and Froude-Krylov ===================================
-# Rust ``marine_core::waves::loads``. A sea is given as regular components, an array of shape
-# (4,) or (n, 4) with rows ``[amplitude (m), omega (rad/s), direction (rad, towards, from North),
-# phase (rad)]`` (linear superposition). Loads are ``[X, Y, Z, K, M, N]`` (N, N m) in {b} about
-# CO, the external force ``w`` of ``Model.derivative(x, u, t, w=...)``.
-
-from typing import Any  # noqa: E402
-
-from .damping import MorisonMember as _MorisonMember  # noqa: E402
-
-__all__ += [
-    "BoxHull",
-    "CylinderHull",
-    "SubmergedVolume",
-    "WaveMember",
-]
-
-
-class WaveMember:
-    """A slender member loaded by waves (Morison et al. 1950; Faltinsen 1990 ch. 7; DNV-RP-C205 6).
-
-    Per unit length, normal to the axis: ``f = rho C_M A du_n/dt + 1/2 rho C_D D |u_n - v_n|
-    (u_n - v_n)``, ``A = pi D^2/4``, ``C_M = 1 + C_A``, with the water velocity ``u`` (waves plus
-    current) and the member's own velocity ``v = R (v_o + omega x r)``, integrated by
-    Gauss-Legendre quadrature over the part below the mean surface ``z = 0``. The added-mass term
-    ``-rho C_A A dv_n/dt`` is not in the load: it is :meth:`added_mass`, to add to the craft's
-    ``M_A`` unless ``M_A`` already contains the member.
-
-    Parameters
-    ----------
-    member : MorisonMember
-        The member of the Morison damping (geometry and ``C_D``; the default ``C_D`` is the
-        cylinder's ``C_D(Re)``).
-    added_mass_coefficient : float
-        ``C_A >= 0`` (1 for a circular cylinder in potential flow).
-    order, segments : int
-        Gauss-Legendre points per segment (1 to 8) and segments (1 to 64) along the wetted part.
     """
 
     def __init__(
@@ -298,6 +261,49 @@ def wave_frequency_motion(
     low-frequency simulation sampled at the same times.
     """
     return _native.wave_frequency_motion(responses, gains, dt, n, seed, stationary)
+
+
+# ==== Wave loads (issue 15 item 3): Morison and Froude-Krylov ===================================
+# Rust ``marine_core::waves::loads``. A sea is given as regular components, an array of shape
+# (4,) or (n, 4) with rows ``[amplitude (m), omega (rad/s), direction (rad, towards, from North),
+# phase (rad)]`` (linear superposition). Loads are ``[X, Y, Z, K, M, N]`` (N, N m) in {b} about
+# CO, the external force ``w`` of ``Model.derivative(x, u, t, w=...)``.
+
+from typing import Any  # noqa: E402
+
+from .damping import MorisonMember as _MorisonMember  # noqa: E402
+
+__all__ += [
+    "BoxHull",
+    "CylinderHull",
+    "SubmergedVolume",
+    "WaveMember",
+]
+
+
+class WaveMember:
+    """A slender member loaded by waves (Morison et al. 1950; Faltinsen 1990 ch. 7; DNV-RP-C205 6).
+
+    Per unit length, normal to the axis: ``f = rho C_M A du_n/dt + 1/2 rho C_D D |u_n - v_n|
+    (u_n - v_n)``, ``A = pi D^2/4``, ``C_M = 1 + C_A``, with the water velocity ``u`` (waves plus
+    current) and the member's own velocity ``v = R (v_o + omega x r)``, integrated by
+    Gauss-Legendre quadrature over the part below the mean surface ``z = 0``. The added-mass term
+    ``-rho C_A A dv_n/dt`` is not in the load: it is :meth:`added_mass`, to add to the craft's
+    ``M_A`` unless ``M_A`` already contains the member.
+
+    Parameters
+    ----------
+    member : MorisonMember
+        The member of the Morison damping (geometry and ``C_D``; the default ``C_D`` is the
+        cylinder's ``C_D(Re)``).
+    added_mass_coefficient : float
+        ``C_A >= 0`` (1 for a circular cylinder in potential flow).
+    order, segments : int
+        Gauss-Legendre points per segment (1 to 8) and segments (1 to 64) along the wetted part.
+    """
+
+    def __init__(
+        self,
         member: _MorisonMember,
         added_mass_coefficient: float = 1.0,
         order: int = 8,

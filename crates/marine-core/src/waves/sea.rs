@@ -500,6 +500,11 @@ impl<T: Real> SeaComponent<T> {
 /// `__kernel_cos` minimax polynomials on `[−π/4, π/4]` (Sun Microsystems, fdlibm 5.3; below 1
 /// ulp there), then the quadrant. About twice as fast as the two calls `sin`, `cos`; checked
 /// against them in the tests to a few ulp.
+///
+/// The constants are fdlibm's (`e_rem_pio2.c`, `k_sin.c`, `k_cos.c`), under its notice:
+/// "Copyright (C) 1993 by Sun Microsystems, Inc. All rights reserved. Developed at SunSoft, a
+/// Sun Microsystems, Inc. business. Permission to use, copy, modify, and distribute this
+/// software is freely granted, provided that this notice is preserved."
 #[inline(always)]
 #[allow(clippy::excessive_precision)] // fdlibm's constants, digit for digit
 fn sin_cos_fast<T: Real>(x: T) -> (T, T) {
