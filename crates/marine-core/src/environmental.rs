@@ -6,6 +6,12 @@
 //!   (N, N·m, in `{b}` about the CO) on a craft at a [`Body`] (time, pose, velocity). Sums of
 //!   loads are tuples `(a, b)`; [`LoadFn`] wraps a closure; [`EarthFixedLoad`] is a force and
 //!   moment fixed in `{n}` (a steady wind or drift force), rotated into `{b}`.
+//! * [`MorisonWaveLoad`] — the Morison loads of a craft's slender members in any
+//!   [`WaveField`] (a seeded [`Sea`](crate::waves::Sea), a [`RegularWave`](crate::waves::RegularWave)),
+//!   from [`waves::loads`](crate::waves::loads).
+//! * [`WindLoad`] — the wind load of [`wind`](crate::wind) (Isherwood, Blendermann or a table)
+//!   under a mean wind plus an optional gust realisation, from the relative wind at the craft's
+//!   heading and velocity.
 //! * [`Disturbed`] — a [`Model`] under a load: `ẋ = f(t, x, u, w(t, x))`. It is a `Model`
 //!   itself, so every integrator, [`simulate`](crate::simulation::simulate), the batch runner,
 //!   the trials and [`trim`](crate::trim) run it unchanged; it is time-varying whenever its load
@@ -143,6 +149,93 @@ impl<T: Real> EnvironmentalLoad<T> for EarthFixedLoad<T> {
         let f = body.rotation.tr_mul(&self.force);
         let m = body.rotation.tr_mul(&self.moment);
         Ok(Vector6::new(f.x, f.y, f.z, m.x, m.y, m.z))
+    }
+}
+
+/// The Morison wave loads of a craft's slender members in the wave field `field`
+/// ([`members_load`](crate::waves::loads::members_load)): inertia and relative-velocity drag
+/// on each member's wetted part, `w = Σ [F; r × F]` in `{b}` about the CO, at the body's time,
+/// pose and velocity, with the density, viscosity and current of `env`. With `excess` the
+/// still-water part is removed (for a craft whose damping already holds the members, see
+/// [`WaveMember::wave_excess_load`](crate::waves::loads::WaveMember::wave_excess_load)).
+#[derive(Debug, Clone)]
+pub struct MorisonWaveLoad<W, M, T: Real = f64> {
+    /// The wave field (a [`Sea`](crate::waves::Sea), a [`SeaView`](crate::waves::SeaView), …).
+    pub field: W,
+    /// The members (a `Vec`, an array or a slice of [`WaveMember`](crate::waves::loads::WaveMember)).
+    pub members: M,
+    /// Water density, viscosity and current for the drag.
+    pub env: crate::Environment<T>,
+    /// Remove the still-water load (the craft's damping already has it).
+    pub excess: bool,
+}
+
+impl<T, W, M> EnvironmentalLoad<T> for MorisonWaveLoad<W, M, T>
+where
+    T: Real,
+    W: crate::waves::WaveField<T>,
+    M: AsRef<[crate::waves::loads::WaveMember<T>]>,
+{
+    #[inline]
+    fn load(&self, body: &Body<'_, T>) -> Result<Vector6<T>> {
+        let w = crate::waves::loads::members_load(
+            self.members.as_ref(),
+            &self.field,
+            body.t,
+            &body.pose,
+            &body.nu,
+            &self.env,
+            self.excess,
+        );
+        if w.iter().all(|v| v.is_finite()) {
+            Ok(w)
+        } else {
+            Err(Error::NonFinite {
+                name: "Morison wave load",
+            })
+        }
+    }
+}
+
+/// The wind load on a surface craft (Fossen 2021, §10.1): a mean wind of speed `V_w` (m/s)
+/// blowing *towards* `β_w` (rad, from North; see [`wind`](crate::wind)), plus the gust
+/// `Σ aᵢ cos(ωᵢ t + φᵢ)` of `gust` along it, gives the relative wind at the craft's heading
+/// `ψ` and velocity over ground `(u, v)` ([`relative_wind`](crate::wind::relative_wind)) and
+/// `w = τ_wind(γ_rw, V_rw)` from the coefficient model `coefficients` and air density `ρ_a`.
+/// The heading is the pose's yaw angle (`ψ` of the Euler angles, also for a quaternion state).
+#[derive(Debug, Clone)]
+pub struct WindLoad<C, H, T: Real = f64> {
+    /// The coefficient model ([`Isherwood`](crate::wind::Isherwood),
+    /// [`Blendermann`](crate::wind::Blendermann), [`CoefficientTable`](crate::wind::CoefficientTable)).
+    pub coefficients: C,
+    /// Mean wind speed `V_w ≥ 0` (m/s).
+    pub speed: T,
+    /// Direction the wind blows towards, `β_w` (rad, from North).
+    pub direction: T,
+    /// The gust harmonics (an empty array for none; see [`wind::harmonics`](crate::wind::gust::harmonics)).
+    pub gust: H,
+    /// Air density `ρ_a` (kg/m³), e.g. [`AIR_DENSITY`](crate::wind::AIR_DENSITY).
+    pub air_density: T,
+}
+
+impl<T, C, H> EnvironmentalLoad<T> for WindLoad<C, H, T>
+where
+    T: Real,
+    C: crate::wind::WindCoefficientModel<T>,
+    H: AsRef<[crate::wind::gust::Harmonic<T>]>,
+{
+    #[inline]
+    fn load(&self, body: &Body<'_, T>) -> Result<Vector6<T>> {
+        let gust = crate::wind::gust::gust_speed(self.gust.as_ref(), body.t);
+        let psi = body.pose.attitude.to_euler().z;
+        let rel = crate::wind::relative_wind(
+            body.nu[0],
+            body.nu[1],
+            psi,
+            self.speed + gust,
+            self.direction,
+        )?;
+        self.coefficients.load(&rel, self.air_density)
     }
 }
 
@@ -528,5 +621,77 @@ mod tests {
             dynamic.trim(x.as_slice(), u.as_slice(), &spec),
             Err(Error::Unsupported { .. })
         ));
+    }
+
+    #[test]
+    fn morison_and_wind_loads_are_the_modules_own() {
+        use crate::damping::MorisonMember;
+        use crate::waves::RegularWave;
+        use crate::waves::loads::{WaveMember, members_load};
+        use crate::wind::{
+            AIR_DENSITY, Blendermann, ShipType, WindCoefficientModel, relative_wind,
+        };
+        let env = Environment::default();
+        let wave = RegularWave::new(1.0, 0.6, 0.3, 0.2, f64::INFINITY, 9.81).unwrap();
+        let member = MorisonMember::new(
+            Vector3::new(0.0, 0.0, 2.0),
+            Vector3::new(0.0, 0.0, 1.0),
+            0.5,
+            4.0,
+            crate::damping::DragCoefficient::Constant(1.0),
+        )
+        .unwrap();
+        let members = [WaveMember::new(member, 1.0).unwrap()];
+        let morison = MorisonWaveLoad {
+            field: wave,
+            members,
+            env,
+            excess: false,
+        };
+        let x = state12();
+        let body =
+            body_from_state(AttitudeForm::Euler, 4.0, x.as_slice(), &Current::default()).unwrap();
+        let want = members_load(&members, &wave, 4.0, &body.pose, &body.nu, &env, false);
+        assert_eq!(morison.load(&body).unwrap(), want);
+        assert!(want.norm() > 0.0);
+        // Wind: the relative wind at ψ and (u, v), with the gust added to the mean speed.
+        let blend = Blendermann::new(
+            ShipType::from_mss(1).unwrap(),
+            200.0,
+            600.0,
+            10.0,
+            5.0,
+            80.0,
+        )
+        .unwrap();
+        let gust = [crate::wind::gust::Harmonic {
+            amplitude: 2.0,
+            omega: 0.1,
+            phase: 0.3,
+        }];
+        let wind = WindLoad {
+            coefficients: blend,
+            speed: 12.0,
+            direction: 2.0,
+            gust,
+            air_density: AIR_DENSITY,
+        };
+        let v = 12.0 + 2.0 * (0.1f64 * 4.0 + 0.3).cos();
+        let rel = relative_wind(x[6], x[7], x[5], v, 2.0).unwrap();
+        assert_eq!(
+            wind.load(&body).unwrap(),
+            blend.load(&rel, AIR_DENSITY).unwrap()
+        );
+        // Under a Disturbed model: the derivative gets both.
+        let vessel = Remus100::new(env).unwrap();
+        let both = Disturbed::new(vessel.euler(), (morison, wind));
+        let u = Vector3::new(0.0, 0.0, 100.0);
+        let got = both.derivative(4.0, &x, &u).unwrap();
+        let w = want + blend.load(&rel, AIR_DENSITY).unwrap();
+        assert_relative_eq!(
+            got,
+            vessel.euler().derivative_forced(4.0, &x, &u, &w).unwrap(),
+            epsilon = 1e-12
+        );
     }
 }
