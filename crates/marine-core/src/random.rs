@@ -26,7 +26,7 @@ use crate::real::{Real, cst};
 /// let mut a = Rng::new(42);
 /// let mut b = Rng::new(42);
 /// let x: f64 = a.standard_normal();
-/// assert_eq!(x, b.standard_normal()); // the same seed, the same numbers
+/// assert_eq!(x, b.standard_normal::<f64>()); // the same seed, the same numbers
 /// ```
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Rng {
