@@ -206,6 +206,23 @@ class Sea:
             seed,
             gravity,
         )
+        # The arguments, to pickle: the same seed rebuilds the same sea bit for bit.
+        self._args = (
+            spectrum_type,
+            np.array(parameters, dtype=np.float64),
+            direction,
+            frequencies,
+            spreading,
+            exponent,
+            directions,
+            omega_range,
+            depth,
+            seed,
+            gravity,
+        )
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (Sea, self._args)
 
     def elevation(self, t: ArrayLike, x: float = 0.0, y: float = 0.0) -> FloatArray:
         """The elevation ``zeta(t, x, y)`` (m, positive up) at the times ``t`` (s, any shape)."""

@@ -94,3 +94,61 @@ def test_bad_loads_and_models_are_refused() -> None:
 def test_module_doctest() -> None:
     assert doctest.testmod(environmental).failed == 0
     assert md.environmental is environmental
+
+
+def test_morison_load_in_a_sea_is_the_members_load() -> None:
+    from marine_dynamics.damping import MorisonMember
+    from marine_dynamics.waves import Sea, WaveMember
+
+    sea = Sea(7, [2.5, 0.8, 3.3], direction=0.4, frequencies=30, seed=5)
+    member = WaveMember(MorisonMember([0.0, 0.0, 0.3], [0.0, 0.0, 1.0], 0.2, 1.0, 1.1), 1.0)
+    load = environmental.morison_load(sea, [member])
+    auv = models.remus100()
+    x, u = _x0(), np.array([0.0, 0.0, 100.0])
+    x[2] = 0.2  # near the surface, so the member is wet
+    comps = sea.components
+    waves = comps[:, [0, 1, 3, 4]]  # [a, omega, direction, phase]
+    for t in (0.0, 3.7):
+        w = member.load(t, x[:6], x[6:], waves)
+        assert np.linalg.norm(w) > 0.0
+        got = Simulator(auv, 0.05, load=load).rhs(t, x, u)
+        np.testing.assert_allclose(got, auv.derivative(x, u, w=w), rtol=1e-9, atol=1e-9)
+    again = pickle.loads(pickle.dumps(load))
+    np.testing.assert_array_equal(
+        Simulator(auv, 0.05, load=again).rhs(1.0, x, u),
+        Simulator(auv, 0.05, load=load).rhs(1.0, x, u),
+    )
+    with pytest.raises(MarineError, match="members"):
+        environmental.morison_load(sea, [])
+
+
+def test_wind_load_is_the_wind_modules_load() -> None:
+    from marine_dynamics import wind
+
+    otter = models.otter()
+    params = [0.8, 2.0, 0.3, 0.0, 2.0]  # A_Fw, A_Lw, s_H, s_L, L_oa (m^2, m)
+    load = environmental.wind_load("blendermann", params, 12.0, 2.0, ship_type=1)
+    x = np.zeros(14)
+    x[5], x[6], x[7] = 0.5, 1.2, 0.1
+    u = np.array([50.0, 50.0])
+    v_rw, gamma, _, _ = wind.relative_wind(x[6], x[7], x[5], 12.0, 2.0)
+    w = np.ravel(wind.blendermann_load(gamma, v_rw, 1, *params))
+    assert np.linalg.norm(w) > 0.0
+    got = Simulator(otter, 0.05, load=load).rhs(0.0, x, u)
+    np.testing.assert_allclose(got, otter.derivative(x, u, w=w), rtol=1e-9, atol=1e-9)
+    gusty = environmental.wind_load(
+        "blendermann", params, 12.0, 2.0, ship_type=1, gust=("froya", 12.0, 10.0), seed=3
+    )
+    a = Simulator(otter, 0.05, load=gusty).rhs(0.0, x, u)
+    b = Simulator(otter, 0.05, load=gusty).rhs(40.0, x, u)
+    assert not np.array_equal(a, b)  # the gust makes it time-varying
+    again = pickle.loads(pickle.dumps(gusty))
+    np.testing.assert_array_equal(Simulator(otter, 0.05, load=again).rhs(40.0, x, u), b)
+    with pytest.raises(MarineError, match="ship_type"):
+        environmental.wind_load("blendermann", params, 12.0, 2.0)
+    with pytest.raises(MarineError, match="model"):
+        environmental.wind_load("bogus", params, 12.0, 2.0)
+    with pytest.raises(MarineError, match="parameters"):
+        environmental.wind_load("isherwood", params, 12.0, 2.0)
+    with pytest.raises(MarineError, match="speed"):
+        environmental.wind_load("blendermann", params, -1.0, 2.0, ship_type=1)

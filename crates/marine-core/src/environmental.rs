@@ -7,7 +7,7 @@
 //!   loads are tuples `(a, b)`; [`LoadFn`] wraps a closure; [`EarthFixedLoad`] is a force and
 //!   moment fixed in `{n}` (a steady wind or drift force), rotated into `{b}`.
 //! * [`MorisonWaveLoad`] — the Morison loads of a craft's slender members in any
-//!   [`WaveField`] (a seeded [`Sea`](crate::waves::Sea), a [`RegularWave`](crate::waves::RegularWave)),
+//!   [`WaveField`](crate::waves::WaveField) (a seeded [`Sea`](crate::waves::Sea), a [`RegularWave`](crate::waves::RegularWave)),
 //!   from [`waves::loads`](crate::waves::loads).
 //! * [`WindLoad`] — the wind load of [`wind`](crate::wind) (Isherwood, Blendermann or a table)
 //!   under a mean wind plus an optional gust realisation, from the relative wind at the craft's

@@ -69,6 +69,13 @@ pub struct Sea {
     gravity: f64,
 }
 
+impl Sea {
+    /// The core sea, for loads (`environmental`).
+    pub(crate) fn core(&self) -> &wv::Sea<f64> {
+        &self.inner
+    }
+}
+
 #[pymethods]
 impl Sea {
     #[new]

@@ -163,7 +163,7 @@ fn output<'py>(
 
 /// The environment of a load: ρ, g, ν, depth and a current `(speed, direction)`.
 #[allow(clippy::too_many_arguments)]
-fn load_env(
+pub(crate) fn load_env(
     water_density: Option<RealArg>,
     gravity: Option<RealArg>,
     kinematic_viscosity: Option<RealArg>,
@@ -201,7 +201,7 @@ fn quadrature(order: &CountArg<'_>, segments: &CountArg<'_>) -> PyResult<Quadrat
 }
 
 #[allow(clippy::too_many_arguments)]
-fn wave_member(
+pub(crate) fn wave_member(
     position: &Bound<'_, PyAny>,
     axis: &Bound<'_, PyAny>,
     diameter: RealArg,

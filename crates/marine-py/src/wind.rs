@@ -15,7 +15,7 @@ use pyo3::prelude::*;
 
 use crate::convert::{RealArg, array, core_err, marine_err};
 
-fn named(prefix: &str, e: Error) -> PyErr {
+pub(crate) fn named(prefix: &str, e: Error) -> PyErr {
     match &e {
         Error::NonFinite { .. }
         | Error::OutOfRange { .. }
@@ -97,7 +97,7 @@ fn wind_isherwood_coefficients<'py>(
     coefficient_rows(py, &m, gamma_rw)
 }
 
-fn ship_type(ship: &Bound<'_, PyAny>) -> PyResult<ShipType> {
+pub(crate) fn ship_type(ship: &Bound<'_, PyAny>) -> PyResult<ShipType> {
     if let Ok(s) = ship.extract::<String>() {
         return ShipType::from_name(&s).map_err(|e| named("ship_type", e));
     }
@@ -240,7 +240,7 @@ fn wind_profile<'py>(
     }
 }
 
-fn spectrum(kind: &str, a: f64, b: f64) -> PyResult<GustSpectrum> {
+pub(crate) fn spectrum(kind: &str, a: f64, b: f64) -> PyResult<GustSpectrum> {
     match kind {
         "harris" => GustSpectrum::harris(a, b).map_err(|e| named("spectrum", e)),
         "froya" => GustSpectrum::froya(a, b).map_err(|e| named("spectrum", e)),
