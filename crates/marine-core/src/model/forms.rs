@@ -163,12 +163,13 @@ fn derivative_unchecked<T: Real, V: Vessel<T> + ?Sized>(
     let position = Vector3::new(x[0], x[1], x[2]);
     let nu = Vector6::new(x[k], x[k + 1], x[k + 2], x[k + 3], x[k + 4], x[k + 5]);
     let (attitude, rotation) = pose_rate_into(form, x, &nu, xdot)?;
-    let body = Body::with_current_velocity(
+    let current = vessel.current_in_body_at(t, &position, &rotation, &nu);
+    let body = Body::with_current_terms(
         t,
         Pose { position, attitude },
         rotation,
         nu,
-        &vessel.current_velocity_at(t),
+        current,
         &x[k + 6..],
     );
     let nu_dot = vessel.acceleration(&body, u, w)?;
@@ -207,7 +208,8 @@ where
     let theta = Vector3::new(x[3], x[4], x[5]);
     let nu = Vector6::new(x[6], x[7], x[8], x[9], x[10], x[11]);
     let (r, tr) = euler::rotation_and_transformation(&theta)?;
-    let body = Body::with_current_velocity(
+    let current = vessel.current_in_body_at(t, &position, &r, &nu);
+    let body = Body::with_current_terms(
         t,
         Pose {
             position,
@@ -215,7 +217,7 @@ where
         },
         r,
         nu,
-        &vessel.current_velocity_at(t),
+        current,
         &x[12..],
     );
     let nu_dot = vessel.acceleration(&body, u, w)?;

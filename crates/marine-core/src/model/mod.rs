@@ -71,7 +71,9 @@ pub use planar::{horizontal_force, planar_position_rate};
 pub use signature::{
     EULER_STATES, FORCE_INPUTS, InputSpec, QUATERNION_STATES, Quantity, Role, Signature,
 };
-pub use vessel::{Body, Forces, TimeVaryingCurrent, Vessel, VesselSignature, replace_current};
+pub use vessel::{
+    Body, Forces, InCurrentField, TimeVaryingCurrent, Vessel, VesselSignature, replace_current,
+};
 pub(crate) use vessel::{Inertia, ModelEnvironment, current_in_body};
 
 use nalgebra::{SVector, Vector6};

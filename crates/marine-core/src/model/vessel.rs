@@ -85,6 +85,28 @@ impl<'a, T: Real> Body<'a, T> {
         }
     }
 
+    /// [`Body::new`] with the current terms `ν_c`, `ν̇_c` in `{b}` given (m/s, m/s²), as
+    /// [`Vessel::current_in_body_at`] gives them.
+    #[inline]
+    pub fn with_current_terms(
+        t: T,
+        pose: Pose<T>,
+        rotation: Matrix3<T>,
+        nu: Vector6<T>,
+        (nu_c, nu_c_dot): (Vector6<T>, Vector6<T>),
+        actuators: &'a [T],
+    ) -> Self {
+        Self {
+            t,
+            pose,
+            rotation,
+            nu,
+            nu_c,
+            nu_c_dot,
+            actuators,
+        }
+    }
+
     /// The velocity relative to the water, `ν_r = ν − ν_c` (m/s, rad/s).
     #[inline]
     pub fn nu_r(&self) -> Vector6<T> {
@@ -239,6 +261,25 @@ pub trait Vessel<T: Real = f64> {
         self.current_at(t).velocity_ned()
     }
 
+    /// `(ν_c, ν̇_c)` in `{b}` (m/s, m/s²) at time `t` (s) for the craft at `position` (NED, m)
+    /// with attitude `rotation` (`{b}` to `{n}`) and velocity `nu`: what the state-space forms
+    /// give the [`Body`]. The default is the current of [`Vessel::current_velocity_at`], uniform
+    /// in space and constant in `{n}` over the evaluation: `ν_c = [Rᵀ v_cⁿ; 0]`,
+    /// `ν̇_c = [−ω × Rᵀ v_cⁿ; 0]`. [`InCurrentField`] evaluates a
+    /// [`CurrentField`](crate::current::CurrentField) instead, with its time rate and depth
+    /// shear: `ν̇_c = [−S(ω) Rᵀ v_cⁿ + Rᵀ (∂v_cⁿ/∂t + ∂v_cⁿ/∂z ż); 0]`.
+    #[inline(always)]
+    fn current_in_body_at(
+        &self,
+        t: T,
+        position: &Vector3<T>,
+        rotation: &Matrix3<T>,
+        nu: &Vector6<T>,
+    ) -> (Vector6<T>, Vector6<T>) {
+        let _ = position;
+        current_in_body(rotation, nu, &self.current_velocity_at(t))
+    }
+
     /// The force terms at `body` under the inputs `u` (see [`Forces`]).
     ///
     /// # Errors
@@ -300,6 +341,16 @@ macro_rules! forward_vessel {
         }
         fn current_velocity_at(&self, t: T) -> Vector3<T> {
             (**self).current_velocity_at(t)
+        }
+        #[inline(always)]
+        fn current_in_body_at(
+            &self,
+            t: T,
+            position: &Vector3<T>,
+            rotation: &Matrix3<T>,
+            nu: &Vector6<T>,
+        ) -> (Vector6<T>, Vector6<T>) {
+            (**self).current_in_body_at(t, position, rotation, nu)
         }
         fn input_limits(&self, i: usize) -> Option<(f64, f64)> {
             (**self).input_limits(i)
@@ -416,6 +467,120 @@ pub fn replace_current<T: Real>(env: &mut Environment<T>, current: Current<T>) -
     e.validate()?;
     *env = e;
     Ok(())
+}
+
+/// A vessel in a current field: any [`CurrentField`](crate::current::CurrentField) — a
+/// Gauss–Markov record ([`CurrentSeries`](crate::current::CurrentSeries)), a depth profile, a
+/// sum — evaluated at the craft's time and position, with the field's time rate and depth shear
+/// in `ν̇_c` ([`current_in_body_field`](crate::current::current_in_body_field)). Everything else
+/// is the vessel's own. Where no position is known ([`Vessel::current_at`],
+/// [`Vessel::current_velocity_at`]) the field is read at the origin of `{n}`.
+///
+/// # Example
+/// ```
+/// use marine_core::current::{DepthScaled, PowerLaw};
+/// use marine_core::model::{Euler, InCurrentField, Model};
+/// use marine_core::models::remus100::Remus100;
+/// use marine_core::{Current, Environment};
+/// use nalgebra::{SVector, Vector3};
+///
+/// // A 1/7 power-law tidal current, 0.8 m/s at the surface, in 50 m of water.
+/// let tide = DepthScaled {
+///     surface: Current { speed: 0.8, direction: 0.0, vertical: 0.0 },
+///     law: PowerLaw::tidal(50.0).unwrap(),
+/// };
+/// let auv = InCurrentField::new(Remus100::new(Environment::default()).unwrap(), tide);
+/// let mut x = SVector::<f64, 12>::zeros();
+/// x[2] = 40.0; // 40 m deep: a weaker current than at the surface
+/// let model = Euler::<_, 12, 3>::new(&auv).unwrap();
+/// let xdot = model.derivative(0.0, &x, &Vector3::new(0.0, 0.0, 0.0)).unwrap();
+/// assert!(xdot[6].is_finite());
+/// ```
+#[derive(Debug, Clone)]
+pub struct InCurrentField<V, F> {
+    vessel: V,
+    field: F,
+}
+
+impl<V, F> InCurrentField<V, F> {
+    /// `vessel` in the current field `field`.
+    pub fn new(vessel: V, field: F) -> Self {
+        Self { vessel, field }
+    }
+    /// The vessel.
+    pub fn vessel(&self) -> &V {
+        &self.vessel
+    }
+    /// The current field.
+    pub fn field(&self) -> &F {
+        &self.field
+    }
+}
+
+impl<T, V, F> Vessel<T> for InCurrentField<V, F>
+where
+    T: Real,
+    V: Vessel<T>,
+    F: crate::current::CurrentField<T>,
+{
+    fn signature(&self) -> VesselSignature {
+        self.vessel.signature()
+    }
+    fn mass_matrix(&self) -> Matrix6<T> {
+        self.vessel.mass_matrix()
+    }
+    fn inverse_mass_matrix(&self) -> Matrix6<T> {
+        self.vessel.inverse_mass_matrix()
+    }
+    fn environment(&self) -> &Environment<T> {
+        self.vessel.environment()
+    }
+    /// The current comes from the field: a constant one cannot be set.
+    fn set_current(&mut self, _current: Current<T>) -> Result<()> {
+        Err(Error::Unsupported {
+            what: "set_current on a vessel in a current field",
+        })
+    }
+    /// The field at the origin of `{n}`, as `(V_c, β_c, w_c)`.
+    fn current_at(&self, t: T) -> Current<T> {
+        let v = self.current_velocity_at(t);
+        Current {
+            speed: (v.x * v.x + v.y * v.y).sqrt(),
+            direction: v.y.atan2(v.x),
+            vertical: v.z,
+        }
+    }
+    fn current_velocity_at(&self, t: T) -> Vector3<T> {
+        self.field.at(t, &Vector3::zeros()).velocity
+    }
+    #[inline]
+    fn current_in_body_at(
+        &self,
+        t: T,
+        position: &Vector3<T>,
+        rotation: &Matrix3<T>,
+        nu: &Vector6<T>,
+    ) -> (Vector6<T>, Vector6<T>) {
+        crate::current::current_in_body_field(&self.field, t, position, rotation, nu)
+    }
+    fn input_limits(&self, i: usize) -> Option<(f64, f64)> {
+        self.vessel.input_limits(i)
+    }
+    fn forces(&self, body: &Body<'_, T>, u: &[T]) -> Result<Forces<T>> {
+        self.vessel.forces(body, u)
+    }
+    fn actuator_rates(&self, body: &Body<'_, T>, u: &[T], rates: &mut [T]) -> Result<()> {
+        self.vessel.actuator_rates(body, u, rates)
+    }
+    fn acceleration(&self, body: &Body<'_, T>, u: &[T], w: &Vector6<T>) -> Result<Vector6<T>> {
+        self.vessel.acceleration(body, u, w)
+    }
+    fn coriolis_matrix(&self, nu: &Vector6<T>) -> Option<Matrix6<T>> {
+        self.vessel.coriolis_matrix(nu)
+    }
+    fn damping_matrix(&self, nu_r: &Vector6<T>) -> Option<Matrix6<T>> {
+        self.vessel.damping_matrix(nu_r)
+    }
 }
 
 /// A library model's [`Environment`] with the velocity of its constant current in `{n}`,
@@ -588,5 +753,93 @@ mod tests {
         check(Torpedo::new(env).unwrap());
         check(NpsAuv::new(env).unwrap());
         check(Otter::new(25.0, nalgebra::Vector3::new(0.05, 0.0, -0.35), env).unwrap());
+    }
+
+    /// A vessel in a current field: the derivative is the vessel's own at the [`Body`] built
+    /// with `current_in_body_field` (rate and shear included), and a uniform constant field
+    /// gives the vessel in that constant current.
+    #[test]
+    fn in_current_field_uses_the_fields_rate_and_shear() {
+        use crate::current::{
+            CurrentField, CurrentSeries, DepthScaled, PowerLaw, current_in_body_field,
+        };
+        use crate::model::{Euler, Model};
+        use nalgebra::SVector;
+        let vessel = Remus100::new(Environment::default()).unwrap();
+        // A current that ramps up in time (a two-sample series) and decays with depth.
+        let times = [0.0, 10.0];
+        let speeds = [0.2, 0.9];
+        let dirs = [0.3, 0.5];
+        let vert = [0.0, 0.0];
+        let series = CurrentSeries::new(&times, &speeds, &dirs, &vert).unwrap();
+        let field = DepthScaled {
+            surface: series,
+            law: PowerLaw::tidal(60.0).unwrap(),
+        };
+        let in_field = InCurrentField::new(vessel.clone(), field);
+        let model = Euler::<_, 12, 3>::new(&in_field).unwrap();
+        let x = SVector::<f64, 12>::from_column_slice(&[
+            1.0, 2.0, 20.0, 0.05, -0.1, 0.7, 1.4, 0.1, 0.3, 0.01, 0.02, -0.03,
+        ]);
+        let u = nalgebra::Vector3::new(0.05, -0.02, 100.0);
+        let t = 4.0;
+        let got = model.derivative(t, &x, &u).unwrap();
+        // By hand: the Body with the field's terms, the vessel's own acceleration.
+        let theta = Vector3::new(x[3], x[4], x[5]);
+        let r = crate::kinematics::euler::rotation(&theta);
+        let nu = Vector6::new(x[6], x[7], x[8], x[9], x[10], x[11]);
+        let p = Vector3::new(x[0], x[1], x[2]);
+        let terms = current_in_body_field(&field, t, &p, &r, &nu);
+        assert!(terms.1.norm() > 0.0);
+        let s = field.at(t, &p);
+        assert!(
+            s.rate.norm() > 0.0 && s.shear.norm() > 0.0,
+            "the test needs rate and shear"
+        );
+        let body = Body::with_current_terms(
+            t,
+            crate::kinematics::pose::Pose {
+                position: p,
+                attitude: crate::kinematics::pose::Attitude::Euler(theta),
+            },
+            r,
+            nu,
+            terms,
+            &[],
+        );
+        let nu_dot = vessel
+            .acceleration(&body, u.as_slice(), &Vector6::zeros())
+            .unwrap();
+        for i in 0..6 {
+            assert_eq!(got[6 + i], nu_dot[i]);
+        }
+        // The rate and shear matter: a frozen field (no rate, no shear) gives another ν̇.
+        let frozen = Current {
+            speed: (s.velocity.x.powi(2) + s.velocity.y.powi(2)).sqrt(),
+            direction: s.velocity.y.atan2(s.velocity.x),
+            vertical: s.velocity.z,
+        };
+        let mut still = vessel.clone();
+        still.set_current(frozen).unwrap();
+        let plain = still.euler().derivative(t, &x, &u).unwrap();
+        assert!((plain - got).norm() > 1e-6);
+        // A constant uniform field is the vessel in that current (to rounding).
+        let c = Current {
+            speed: 0.4,
+            direction: 1.0,
+            vertical: 0.0,
+        };
+        let uniform = InCurrentField::new(vessel.clone(), c);
+        let mut in_c = vessel.clone();
+        in_c.set_current(c).unwrap();
+        let a = Euler::<_, 12, 3>::new(&uniform)
+            .unwrap()
+            .derivative(t, &x, &u)
+            .unwrap();
+        let b = in_c.euler().derivative(t, &x, &u).unwrap();
+        approx::assert_relative_eq!(a, b, epsilon = 1e-12);
+        let mut moved = uniform;
+        assert!(moved.set_current(c).is_err());
+        assert!((moved.current_at(0.0).speed - 0.4).abs() < 1e-15);
     }
 }
