@@ -323,6 +323,40 @@ pub trait Vessel<T: Real = f64> {
 }
 
 macro_rules! forward_vessel {
+    // The methods that do not concern the current, to the field `$f` (the wrappers that
+    // replace the current: `TimeVaryingCurrent`, `InCurrentField`).
+    (field $f:ident) => {
+        fn signature(&self) -> VesselSignature {
+            self.$f.signature()
+        }
+        fn mass_matrix(&self) -> Matrix6<T> {
+            self.$f.mass_matrix()
+        }
+        fn inverse_mass_matrix(&self) -> Matrix6<T> {
+            self.$f.inverse_mass_matrix()
+        }
+        fn environment(&self) -> &Environment<T> {
+            self.$f.environment()
+        }
+        fn input_limits(&self, i: usize) -> Option<(f64, f64)> {
+            self.$f.input_limits(i)
+        }
+        fn forces(&self, body: &Body<'_, T>, u: &[T]) -> Result<Forces<T>> {
+            self.$f.forces(body, u)
+        }
+        fn actuator_rates(&self, body: &Body<'_, T>, u: &[T], rates: &mut [T]) -> Result<()> {
+            self.$f.actuator_rates(body, u, rates)
+        }
+        fn acceleration(&self, body: &Body<'_, T>, u: &[T], w: &Vector6<T>) -> Result<Vector6<T>> {
+            self.$f.acceleration(body, u, w)
+        }
+        fn coriolis_matrix(&self, nu: &Vector6<T>) -> Option<Matrix6<T>> {
+            self.$f.coriolis_matrix(nu)
+        }
+        fn damping_matrix(&self, nu_r: &Vector6<T>) -> Option<Matrix6<T>> {
+            self.$f.damping_matrix(nu_r)
+        }
+    };
     () => {
         fn signature(&self) -> VesselSignature {
             (**self).signature()
@@ -523,18 +557,7 @@ where
     V: Vessel<T>,
     F: crate::current::CurrentField<T>,
 {
-    fn signature(&self) -> VesselSignature {
-        self.vessel.signature()
-    }
-    fn mass_matrix(&self) -> Matrix6<T> {
-        self.vessel.mass_matrix()
-    }
-    fn inverse_mass_matrix(&self) -> Matrix6<T> {
-        self.vessel.inverse_mass_matrix()
-    }
-    fn environment(&self) -> &Environment<T> {
-        self.vessel.environment()
-    }
+    forward_vessel!(field vessel);
     /// The current comes from the field: a constant one cannot be set.
     fn set_current(&mut self, _current: Current<T>) -> Result<()> {
         Err(Error::Unsupported {
@@ -562,24 +585,6 @@ where
         nu: &Vector6<T>,
     ) -> (Vector6<T>, Vector6<T>) {
         crate::current::current_in_body_field(&self.field, t, position, rotation, nu)
-    }
-    fn input_limits(&self, i: usize) -> Option<(f64, f64)> {
-        self.vessel.input_limits(i)
-    }
-    fn forces(&self, body: &Body<'_, T>, u: &[T]) -> Result<Forces<T>> {
-        self.vessel.forces(body, u)
-    }
-    fn actuator_rates(&self, body: &Body<'_, T>, u: &[T], rates: &mut [T]) -> Result<()> {
-        self.vessel.actuator_rates(body, u, rates)
-    }
-    fn acceleration(&self, body: &Body<'_, T>, u: &[T], w: &Vector6<T>) -> Result<Vector6<T>> {
-        self.vessel.acceleration(body, u, w)
-    }
-    fn coriolis_matrix(&self, nu: &Vector6<T>) -> Option<Matrix6<T>> {
-        self.vessel.coriolis_matrix(nu)
-    }
-    fn damping_matrix(&self, nu_r: &Vector6<T>) -> Option<Matrix6<T>> {
-        self.vessel.damping_matrix(nu_r)
     }
 }
 
@@ -670,18 +675,7 @@ impl<V, F> TimeVaryingCurrent<V, F> {
 }
 
 impl<T: Real, V: Vessel<T>, F: Fn(T) -> Current<T>> Vessel<T> for TimeVaryingCurrent<V, F> {
-    fn signature(&self) -> VesselSignature {
-        self.vessel.signature()
-    }
-    fn mass_matrix(&self) -> Matrix6<T> {
-        self.vessel.mass_matrix()
-    }
-    fn inverse_mass_matrix(&self) -> Matrix6<T> {
-        self.vessel.inverse_mass_matrix()
-    }
-    fn environment(&self) -> &Environment<T> {
-        self.vessel.environment()
-    }
+    forward_vessel!(field vessel);
     /// The current comes from the function: a constant one cannot be set.
     fn set_current(&mut self, _current: Current<T>) -> Result<()> {
         Err(Error::Unsupported {
@@ -690,24 +684,6 @@ impl<T: Real, V: Vessel<T>, F: Fn(T) -> Current<T>> Vessel<T> for TimeVaryingCur
     }
     fn current_at(&self, t: T) -> Current<T> {
         (self.current)(t)
-    }
-    fn input_limits(&self, i: usize) -> Option<(f64, f64)> {
-        self.vessel.input_limits(i)
-    }
-    fn forces(&self, body: &Body<'_, T>, u: &[T]) -> Result<Forces<T>> {
-        self.vessel.forces(body, u)
-    }
-    fn actuator_rates(&self, body: &Body<'_, T>, u: &[T], rates: &mut [T]) -> Result<()> {
-        self.vessel.actuator_rates(body, u, rates)
-    }
-    fn acceleration(&self, body: &Body<'_, T>, u: &[T], w: &Vector6<T>) -> Result<Vector6<T>> {
-        self.vessel.acceleration(body, u, w)
-    }
-    fn coriolis_matrix(&self, nu: &Vector6<T>) -> Option<Matrix6<T>> {
-        self.vessel.coriolis_matrix(nu)
-    }
-    fn damping_matrix(&self, nu_r: &Vector6<T>) -> Option<Matrix6<T>> {
-        self.vessel.damping_matrix(nu_r)
     }
 }
 
