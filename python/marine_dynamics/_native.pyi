@@ -1548,6 +1548,7 @@ def wave_loads_froude_krylov(
 # wind (issue 15 item 4)
 AIR_DENSITY: float
 MSS_AIR_DENSITY: float
+WIND_SHIP_TYPES: list[str]
 
 def wind_relative(
     u: ArrayLike, v: ArrayLike, psi: ArrayLike, wind_speed: float, wind_direction: float

@@ -57,25 +57,7 @@ AIR_DENSITY: float = _native.AIR_DENSITY
 MSS_AIR_DENSITY: float = _native.MSS_AIR_DENSITY
 
 #: Blendermann's 17 ship types, in MSS's ``vessel_no`` order (index + 1).
-SHIP_TYPES: tuple[str, ...] = (
-    "car_carrier",
-    "cargo_loaded",
-    "cargo_container_on_deck",
-    "container_ship_loaded",
-    "destroyer",
-    "diving_support",
-    "drilling_vessel",
-    "ferry",
-    "fishing_vessel",
-    "lng_tanker",
-    "offshore_supply",
-    "passenger_liner",
-    "research_vessel",
-    "speed_boat",
-    "tanker_loaded",
-    "tanker_ballast",
-    "tender",
-)
+SHIP_TYPES: tuple[str, ...] = tuple(_native.WIND_SHIP_TYPES)
 
 
 def _arr(name: str, x: ArrayLike) -> FloatArray:

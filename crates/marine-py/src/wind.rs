@@ -322,6 +322,11 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(gust_spectrum_variance, m)?)?;
     m.add_function(wrap_pyfunction!(gust_realisation, m)?)?;
     m.add("AIR_DENSITY", wd::AIR_DENSITY)?;
+    let names = (1..=17)
+        .map(|n| ShipType::from_mss(n).map(|s| s.name()))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(core_err)?;
+    m.add("WIND_SHIP_TYPES", names)?;
     m.add("MSS_AIR_DENSITY", wd::MSS_AIR_DENSITY)?;
     Ok(())
 }

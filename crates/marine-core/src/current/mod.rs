@@ -135,3 +135,29 @@ pub fn persistent_regressor_ned<T: Real>(r: &Matrix3<T>) -> SMatrix<T, 6, 9> {
 
 #[cfg(test)]
 mod tests;
+
+/// The shared check of a current table: `speed ≥ 0` everywhere and the abscissa (`"depth"` or
+/// `"time"`) strictly increasing; [`Error::OutOfRange`](crate::Error::OutOfRange) naming the
+/// column otherwise. (Finiteness is checked by the callers, column by column.)
+fn check_table<T: crate::Real>(
+    axis_name: &'static str,
+    axis: &[T],
+    speed: &[T],
+) -> crate::error::Result<()> {
+    use crate::real::to_f64;
+    if let Some(v) = speed.iter().find(|v| **v < T::zero()) {
+        return Err(crate::Error::OutOfRange {
+            name: "speed",
+            value: to_f64(*v),
+            expected: ">= 0",
+        });
+    }
+    if let Some(w) = axis.windows(2).find(|w| w[1] <= w[0]) {
+        return Err(crate::Error::OutOfRange {
+            name: axis_name,
+            value: to_f64(w[1]),
+            expected: "strictly increasing",
+        });
+    }
+    Ok(())
+}

@@ -24,7 +24,7 @@ use nalgebra::Vector3;
 use super::varying::{CurrentField, CurrentState};
 use crate::error::{Error, Result};
 use crate::math::ssa;
-use crate::real::{Real, cst, to_f64};
+use crate::real::{Real, cst};
 
 /// The power-law depth factor `f(z) = ((h − z)/h)^α` (DNV-RP-C205 §4.1.4; see the
 /// [module](self) docs): 1 at the surface, 0 at `z = h`, 1 for `z < 0`, 0 for `z > h`.
@@ -197,20 +197,7 @@ impl<'a, T: Real> TabulatedProfile<'a, T> {
         for (name, s) in [("depth", depth), ("speed", speed), ("direction", direction)] {
             crate::error::check_finite(name, s.iter())?;
         }
-        if let Some(v) = speed.iter().find(|v| **v < T::zero()) {
-            return Err(Error::OutOfRange {
-                name: "speed",
-                value: to_f64(*v),
-                expected: ">= 0",
-            });
-        }
-        if let Some(w) = depth.windows(2).find(|w| w[1] <= w[0]) {
-            return Err(Error::OutOfRange {
-                name: "depth",
-                value: to_f64(w[1]),
-                expected: "strictly increasing",
-            });
-        }
+        super::check_table("depth", depth, speed)?;
         Ok(Self {
             depth,
             speed,

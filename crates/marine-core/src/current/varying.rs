@@ -37,7 +37,7 @@ use nalgebra::{Matrix3, Vector3, Vector6};
 use crate::environment::Current;
 use crate::error::{Error, Result};
 use crate::math::{skew, ssa};
-use crate::real::{Real, to_f64};
+use crate::real::Real;
 
 /// The current at one time and position: `v_cⁿ` (m/s), its time rate `∂v_cⁿ/∂t` (m/s²) and its
 /// depth gradient `∂v_cⁿ/∂z` (1/s), all in `{n}`.
@@ -232,20 +232,7 @@ impl<'a, T: Real> CurrentSeries<'a, T> {
         ] {
             crate::error::check_finite(name, s.iter())?;
         }
-        if let Some(v) = speed.iter().find(|v| **v < T::zero()) {
-            return Err(Error::OutOfRange {
-                name: "speed",
-                value: to_f64(*v),
-                expected: ">= 0",
-            });
-        }
-        if let Some(w) = time.windows(2).find(|w| w[1] <= w[0]) {
-            return Err(Error::OutOfRange {
-                name: "time",
-                value: to_f64(w[1]),
-                expected: "strictly increasing",
-            });
-        }
+        super::check_table("time", time, speed)?;
         Ok(Self {
             time,
             speed,

@@ -73,16 +73,8 @@ impl<'a, T: Real> Body<'a, T> {
         current_ned: &Vector3<T>,
         actuators: &'a [T],
     ) -> Self {
-        let (nu_c, nu_c_dot) = current_in_body(&rotation, &nu, current_ned);
-        Self {
-            t,
-            pose,
-            rotation,
-            nu,
-            nu_c,
-            nu_c_dot,
-            actuators,
-        }
+        let terms = current_in_body(&rotation, &nu, current_ned);
+        Self::with_current_terms(t, pose, rotation, nu, terms, actuators)
     }
 
     /// [`Body::new`] with the current terms `ν_c`, `ν̇_c` in `{b}` given (m/s, m/s²), as
